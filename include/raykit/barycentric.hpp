@@ -16,28 +16,40 @@ namespace raykit {
 
 namespace detail {
 
-// The area ratios in a given projection; the one implementation behind barycentric() and the
-// projected triangle test (which already holds the plane normal, so it passes its projection).
+// The doubled signed areas behind the seed's area ratios, in a given projection: the numerators
+// Area(p,b,c), Area(a,p,c), Area(a,b,p) and the whole Area(a,b,c). The one implementation behind
+// barycentric() and the projected triangle test (which already holds the plane normal, so it
+// passes its projection).
+template <class T>
+struct ProjectedAreas {
+  T alpha, beta, gamma, whole;
+};
+
+template <class T>
+[[nodiscard]] constexpr ProjectedAreas<T> projected_areas_in(const DominantProjection& projection,
+                                                             const Vec3<T>& p, const Vec3<T>& a,
+                                                             const Vec3<T>& b,
+                                                             const Vec3<T>& c) noexcept {
+  const Vec2<T> p2 = projection(p), a2 = projection(a), b2 = projection(b), c2 = projection(c);
+  // The whole is, in the dominant projection, the dominant component of (b - a) x (c - a) bit
+  // for bit (the same two products), so it is zero exactly when the computed normal is zero.
+  // Each numerator is its own area (gamma = Area(a,b,p), not Whole - alpha - beta): the sign of
+  // each is then decided by its own edge alone, and a point on edge bc gets alpha == 0 however
+  // the other two round.
+  return {orient2d(p2, b2, c2), orient2d(a2, p2, c2), orient2d(a2, b2, p2), orient2d(a2, b2, c2)};
+}
+
 template <class T>
 [[nodiscard]] constexpr std::array<T, 3> barycentric_in(const DominantProjection& projection,
                                                         const Vec3<T>& p, const Vec3<T>& a,
                                                         const Vec3<T>& b,
                                                         const Vec3<T>& c) noexcept {
-  const Vec2<T> p2 = projection(p), a2 = projection(a), b2 = projection(b), c2 = projection(c);
-  // Twice the signed area of the projected triangle. In the dominant projection this is the
-  // dominant component of (b - a) x (c - a), bit for bit (the same two products), so it is zero
-  // exactly when the computed normal is the zero vector.
-  const T area = orient2d(a2, b2, c2);
-  if (area == 0) {
+  const ProjectedAreas<T> areas = projected_areas_in(projection, p, a, b, c);
+  if (areas.whole == 0) {
     const T nan = std::numeric_limits<T>::quiet_NaN();
     return {nan, nan, nan};
   }
-  // Each coordinate is its own ratio (the seed's alpha, beta, and gamma = Area(a,b,p)/Area
-  // rather than 1 - alpha - beta): the sign of each is then decided by its own edge alone, and
-  // a point on edge bc gets alpha == 0 however the other two round.
-  return {orient2d(p2, b2, c2) / area,   // alpha = Area(p, b, c) / Area(a, b, c)
-          orient2d(a2, p2, c2) / area,   // beta  = Area(a, p, c) / Area(a, b, c)
-          orient2d(a2, b2, p2) / area};  // gamma = Area(a, b, p) / Area(a, b, c)
+  return {areas.alpha / areas.whole, areas.beta / areas.whole, areas.gamma / areas.whole};
 }
 
 template <class A, class W>

@@ -312,12 +312,27 @@ template <class T>
   if (detail::culled(cull, dot(plane.normal, ray.dir) < 0)) return std::nullopt;
   const Vec3<T> x = point_at(ray, plane_hit->t);
   // The projection of the plane normal: the same one barycentric(x, a, b, c) would choose.
-  const std::array<T, 3> w = detail::barycentric_in(DominantProjection::of_normal(plane.normal),
-                                                    x, tri.a, tri.b, tri.c);
-  if (!(w[0] >= 0 && w[1] >= 0 && w[2] >= 0)) return std::nullopt;  // closed; NaN misses
-  return detail::valid_hit(ray, tri,
-                           std::make_optional(TriangleHit<T>{plane_hit->t, positive_zero(w[0]),
-                                                             positive_zero(w[1]), positive_zero(w[2])}));
+  const detail::ProjectedAreas<T> areas = detail::projected_areas_in(
+      DominantProjection::of_normal(plane.normal), x, tri.a, tri.b, tri.c);
+  // Inside (closed) iff every sub-area has the sign of the whole or is zero, the seed's
+  // "alpha, beta, gamma >= 0"; a zero whole (degenerate projection) and NaN miss.
+  const bool inside =
+      (areas.whole > 0 && areas.alpha >= 0 && areas.beta >= 0 && areas.gamma >= 0) ||
+      (areas.whole < 0 && areas.alpha <= 0 && areas.beta <= 0 && areas.gamma <= 0);
+  if (!inside) return std::nullopt;
+  // Normalised by the sum of the sub-areas, not by the whole: exactly they are equal, but on a
+  // sliver the rounded sub-areas of x need not add up to the rounded whole (fuzz_triangle found
+  // sums off by 1e-3), while dividing by their own sum gives coordinates >= 0 that sum to 1
+  // within 4 ulp. Summed as alpha + (beta + gamma), which the reversal (a, c, b) maps to its
+  // exact negation, so that reversal stays bit-identical. Sub-areas that overflow (coordinates
+  // beyond sqrt(max)) give no finite coordinates: a miss.
+  const T sum = areas.alpha + (areas.beta + areas.gamma);
+  const T b0 = areas.alpha / sum, b1 = areas.beta / sum, b2 = areas.gamma / sum;
+  if (!(std::isfinite(b0) && std::isfinite(b1) && std::isfinite(b2))) return std::nullopt;
+  return detail::valid_hit(
+      ray, tri,
+      std::make_optional(TriangleHit<T>{plane_hit->t, positive_zero(b0), positive_zero(b1),
+                                        positive_zero(b2)}));
 }
 
 // The default method is watertight.
