@@ -11,6 +11,9 @@ endif()
 option(RAYKIT_BUILD_TESTS "Build raykit's tests" ${raykit_is_top_level})
 option(RAYKIT_BUILD_TOOLS "Build raykit's tools and examples" ${raykit_is_top_level})
 option(RAYKIT_BUILD_FUZZ "Build raykit's fuzz targets (libFuzzer needs clang++)" ${raykit_is_top_level})
+option(RAYKIT_BUILD_LIBS
+  "Build the compiled parts raykit::mesh (OpenMesh), raykit::scene (Embree, TBB), raykit::image"
+  ${raykit_is_top_level})
 
 include(GNUInstallDirs)
 
@@ -53,6 +56,14 @@ endif()
 # would otherwise create the cache entry first and switch ctest's tests off.
 if(RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS OR RAYKIT_BUILD_FUZZ)
   add_subdirectory(lib/oracle)
+endif()
+# The compiled parts (lib/README.md), each its own target; tests and tools need them.
+if(RAYKIT_BUILD_LIBS OR RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS)
+  foreach(part mesh scene image)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${part}/CMakeLists.txt)
+      add_subdirectory(lib/${part})
+    endif()
+  endforeach()
 endif()
 if(RAYKIT_BUILD_TESTS)
   add_subdirectory(tests)

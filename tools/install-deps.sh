@@ -10,7 +10,7 @@ packages=(
   libembree-dev libtbb-dev libopenmesh-dev         # scenes and mesh loading
   libbenchmark-dev                                 # tools/bench
   clang libclang-rt-14-dev libfuzzer-14-dev        # fuzzing and sanitizers
-  libstb-dev libcli11-dev                          # raykit-cast (PNG writing, command line)
+  libstb-dev libcli11-dev nlohmann-json3-dev       # raykit-cast (PNG, command line, scene files)
 )
 
 if [ "$(id -u)" -eq 0 ]; then as_root=(); else as_root=(sudo); fi
