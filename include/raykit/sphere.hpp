@@ -250,28 +250,29 @@ template <class T>
 // Where a bound t lies relative to the roots r1 <= r2 and the vertex v = -b/A, exactly:
 //   value = sign q(t): < 0 strictly between the roots, 0 on a root, > 0 outside them (or no
 //   real roots at all); vertex = sign(t - v).
-// An infinite bound is the limit (value +1, vertex sign(t)), and so is a finite bound beyond
-// `reach`, which no root and no vertex reaches: exact, and it keeps A t^2 from overflowing.
-// A tiny bound (0 < |t| < 2^-200) is outside the exact layer's range: t^2 A can fall below the
-// subnormals. There q(t) = C + t (2b + A t) and t A + b are decided from the accurate values
-// of A, b, C (value_of, relative 2^-60) when one term dominates with room to spare:
-// |C| > 4 |t| (2|b| + A|t|) gives sign C; C == 0 gives sign(t) sign(2b + A t), which is
-// sign(t) sign(b) when |b| > A|t| and +1 when b == 0; the vertex sign is sign(b) when
-// |b| > 2 A |t| and sign(t) when b == 0. Only a bound that none of these decides goes to the
-// predicates (exact within their range). The vertex sign is computed only when asked for.
+// An infinite bound is the limit (value +1, vertex sign(t)), also when reach itself overflowed
+// (a radius near DBL_MAX: fuzz_oracle found tmax = inf sent to the predicates then), and so is
+// a finite bound beyond `reach`, which no root and no vertex reaches: exact, and it keeps A t^2
+// from overflowing.
+// A tiny bound (0 < |t| < 2^-200): t^2 A can fall below the subnormals, where the predicates
+// need their slow unbounded-exponent stage (raykit/exact/sign.hpp). There q(t) = C + t (2b + A t)
+// and t A + b are decided from the accurate values of A, b, C (value_of, relative 2^-60) when
+// one term dominates with room to spare: |C| > 4 |t| (2|b| + A|t|) gives sign C, and the vertex
+// sign is sign(b) when |b| > 2 A |t|, provided A, b and C are all normal enough for value_of's
+// accuracy (Terms::normal). Every other bound goes to the predicates, exact at every magnitude.
+// The vertex sign is computed only when asked for.
 class SphereBound {
  public:
   SphereBound(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& c, double r,
               double reach, double t) noexcept
-      : o_(o), d_(d), c_(c), r_(r), t_(t), beyond_(!(std::abs(t) <= reach)),
+      : o_(o), d_(d), c_(c), r_(r), t_(t), beyond_(std::isinf(t) || !(std::abs(t) <= reach)),
         tiny_(t != 0 && std::abs(t) < 0x1p-200), value_(classify_value()) {}
   [[nodiscard]] int value() const noexcept { return value_; }
   [[nodiscard]] int vertex() const noexcept {
     if (beyond_) return t_ > 0 ? 1 : -1;
     if (tiny_) {
       const Terms terms = tiny_terms();
-      if (terms.b == 0) return t_ > 0 ? 1 : -1;
-      if (std::abs(terms.b) > 2 * terms.a * std::abs(t_)) return terms.b > 0 ? 1 : -1;
+      if (terms.normal() && std::abs(terms.b) > 2 * terms.a * std::abs(t_)) return terms.b > 0 ? 1 : -1;
     }
     return exact_arithmetic::sphere_vertex_compare(o_, d_, c_, t_);
   }
@@ -279,6 +280,14 @@ class SphereBound {
  private:
   struct Terms {
     double a, b, c;  // A, b, C to relative 2^-60 (hi parts: relative 2^-52), signs exact
+    // value_of has that accuracy only for values in double's normal range: with inputs near
+    // 2^-590 (fuzz_oracle) C underflows to 0 or loses its relative accuracy, and the dominance
+    // rules would misjudge (a zero may be an underflow). Unless all three are at least 2^-900
+    // the rules defer to the predicates, which are exact at every magnitude.
+    [[nodiscard]] bool normal() const noexcept {
+      const auto safe = [](double x) { return std::abs(x) >= 0x1p-900; };
+      return safe(a) && safe(b) && safe(c);
+    }
   };
   [[nodiscard]] Terms tiny_terms() const noexcept {
     namespace polynomials = exact_arithmetic::polynomials;
@@ -295,12 +304,9 @@ class SphereBound {
       // term it is compared with.
       const Terms terms = tiny_terms();
       const double magnitude_t = std::abs(t_);
-      if (terms.c != 0 && std::abs(terms.c) > 4 * magnitude_t * (2 * std::abs(terms.b) + terms.a * magnitude_t)) {
+      if (terms.normal() &&
+          std::abs(terms.c) > 4 * magnitude_t * (2 * std::abs(terms.b) + terms.a * magnitude_t)) {
         return terms.c > 0 ? 1 : -1;
-      }
-      if (terms.c == 0) {
-        if (terms.b == 0) return 1;  // q(t) = A t^2 > 0
-        if (std::abs(terms.b) > terms.a * magnitude_t) return (terms.b > 0) == (t_ > 0) ? 1 : -1;
       }
     }
     return exact_arithmetic::sphere_value_at(o_, d_, c_, r_, t_);
@@ -342,10 +348,9 @@ class SphereBound {
 // Measured against a long double reference (tests/sphere_test.cpp "[accuracy]", outside,
 // inside and far families): worst 0.50 ulp in float and double, i.e. correctly rounded in
 // practice; stable's inside-family error (7-9 ulp, from rounding f = o - c) is gone.
-// Invalid rays and spheres (radius <= 0, NaN or inf, non-finite centre) never hit. Range: the
-// exact layer's (raykit/exact): every float input; double inputs whose nonzero magnitudes lie
-// in 2^-216 .. 2^250 (expansion.hpp); bounds beyond the roots' reach or infinite always, tiny
-// bounds (0 < |t| < 2^-200) through the dominance rules of detail::SphereBound.
+// Invalid rays and spheres (radius <= 0, NaN or inf, non-finite centre) never hit. Range: every
+// finite input (the predicates fall back to unbounded exponents outside 2^-216 .. 2^250, see
+// raykit/exact/sign.hpp); fuzz_oracle checks radii up to DBL_MAX and inputs near 2^-1022.
 template <class T>
 [[nodiscard]] std::optional<SphereHit<T>> intersect(const Ray<T>& ray, const Sphere<T>& sphere,
                                                     exact_t) noexcept {
