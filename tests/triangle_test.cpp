@@ -206,7 +206,8 @@ Bounds bounds(const std::string& method) {
   const bool f = std::is_same_v<T, float>;
   if (method == "moller_trumbore") return {128, f ? 8e-5 : 1e-13, f ? 1.2e-7 : 2.3e-16};
   if (method == "watertight") return {16, f ? 3e-5 : 6e-14, f ? 2.4e-7 : 4.5e-16};
-  return {40, f ? 7e-5 : 1e-13, f ? 1.2e-6 : 2.4e-15};  // projected
+  // projected: its coordinates are normalised by their own sum, so |sum - 1| is a few ulp.
+  return {40, f ? 7e-5 : 1e-13, f ? 2.4e-7 : 4.5e-16};
 }
 
 }  // namespace

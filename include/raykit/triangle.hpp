@@ -297,8 +297,8 @@ template <class T>
 // add that of x = p + t d and of the area ratios (barycentric.hpp).
 // Error (float / double): t median 0.63 / 0.62 ulp, worst 8.7 / 10.4 ulp (test), 17.5 / 27.8
 // (scan); barycentrics absolute worst 2.0e-5 / 2.6e-14 (test), 4.8e-5 / 7.3e-14 (scan);
-// |sum - 1| worst 9.1e-7 / 1.6e-15. Asserted: t <= 40 ulp, barycentrics <= 7e-5 / 1e-13,
-// |sum - 1| <= 1.2e-6 / 2.4e-15.
+// |sum - 1| worst 1.3e-7 / 2.5e-16 (test). Asserted: t <= 40 ulp, barycentrics <= 7e-5 / 1e-13,
+// |sum - 1| <= 2.4e-7 / 4.5e-16.
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri,
                                                       projected_t,
