@@ -343,8 +343,9 @@ TEMPLATE_TEST_CASE("triangle: watertight hit/miss never depends on the vertex or
   using T = TestType;
   // Rays aimed at (rounded) points on the edges, where the decision is delicate. watertight's
   // edge functions are only permuted and negated by a vertex permutation, exactly, so the
-  // decision is identical; projected is bit-identical under the reversal (a, c, b). t and the
-  // barycentrics may differ by the rounding of the sums det and T.
+  // decision is identical; watertight and projected are bit-identical under the reversal
+  // (a, c, b). Under the other orders t and the barycentrics may differ by the rounding of the
+  // sums det and T.
   std::mt19937_64 random(99);
   std::uniform_real_distribution<T> unit(0, 1);
   int hits = 0, misses = 0, mt_disagreements = 0;
@@ -377,16 +378,21 @@ TEMPLATE_TEST_CASE("triangle: watertight hit/miss never depends on the vertex or
       if (raykit::intersect(ray, tri, raykit::moller_trumbore).has_value() != base_mt.has_value())
         ++mt_disagreements;
     }
-    const Hit<T> pr = raykit::intersect(ray, k.tri, raykit::projected);
-    const Hit<T> pr_reversed =
-        raykit::intersect(ray, Triangle<T>{k.tri.a, k.tri.c, k.tri.b}, raykit::projected);
-    REQUIRE(pr.has_value() == pr_reversed.has_value());
-    if (pr) {
-      CHECK(pr->t == pr_reversed->t);
-      CHECK(pr->b0 == pr_reversed->b0);
-      CHECK(pr->b1 == pr_reversed->b2);
-      CHECK(pr->b2 == pr_reversed->b1);
-    }
+    // Both associate their sums so that the reversal computes exact negations.
+    const auto bit_identical_under_reversal = [&](auto method) {
+      const Hit<T> hit = raykit::intersect(ray, k.tri, method);
+      const Hit<T> reversed =
+          raykit::intersect(ray, Triangle<T>{k.tri.a, k.tri.c, k.tri.b}, method);
+      REQUIRE(hit.has_value() == reversed.has_value());
+      if (hit) {
+        CHECK(hit->t == reversed->t);
+        CHECK(hit->b0 == reversed->b0);
+        CHECK(hit->b1 == reversed->b2);
+        CHECK(hit->b2 == reversed->b1);
+      }
+    };
+    bit_identical_under_reversal(raykit::watertight);
+    bit_identical_under_reversal(raykit::projected);
   }
   // Shows the rays are on the edge: both outcomes occur.
   CHECK(hits > 100);

@@ -23,7 +23,8 @@
 // culling, the vertex order does not decide a hit: watertight's edge functions are only
 // permuted and negated, exactly, by any vertex permutation, so its hit/miss never depends on it
 // (short of a t within rounding of tmin or tmax, where the sums det and T round differently);
-// projected gives bit-identical results for (a, b, c) and (a, c, b); moller_trumbore can change
+// watertight and projected give bit-identical t (and the same barycentrics, permuted) for
+// (a, b, c) and (a, c, b), whose sums they associate symmetrically; moller_trumbore can change
 // its answer for rays within rounding of an edge (triangle_test counts how often).
 //
 // Accuracy. Each method's comment gives its errors on triangle_test's well-conditioned family:
@@ -153,11 +154,15 @@ template <class T, class Wide>
   if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0)) return std::nullopt;
   // Same-signed terms cannot cancel, so det == 0 only when U = V = W = 0: a ray in the plane
   // (coplanar) misses. An overflowed det would turn every ratio below into 0 or NaN: miss.
-  Wide det = U + V + W;
+  // Summed as U + (V + W), and T below likewise: the reversal (a, c, b) maps U, V, W to
+  // -U, -W, -V, so it computes the exact negations and the reversal never changes a hit, not
+  // even where a sum overflows in one order only (fuzz_triangle found that).
+  Wide det = U + (V + W);
   if (det == 0 || !std::isfinite(det)) return std::nullopt;
   // det = -dot(dir, n) / |dir[kz]| (the kx/ky swap keeps this sign for dir[kz] < 0).
   if (culled(cull, det > 0)) return std::nullopt;
-  Wide T_scaled = U * static_cast<Wide>(Az) + V * static_cast<Wide>(Bz) + W * static_cast<Wide>(Cz);
+  Wide T_scaled =
+      U * static_cast<Wide>(Az) + (V * static_cast<Wide>(Bz) + W * static_cast<Wide>(Cz));
   // Make det positive (negation is exact) so that the ratios below keep their signs and the
   // range filter reads as plain comparisons.
   if (det < 0) {
