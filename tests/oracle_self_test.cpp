@@ -1,7 +1,8 @@
 // The CGAL oracle (lib/oracle) tested on its own, before anything is compared against it:
 // hand-derived exact answers, an independent re-derivation over GMP rationals (mpq_class)
 // rounded by MPFR, the polygon oracle against CGAL's triangle test on fans of convex polygons,
-// and the fast methods on well-conditioned cases (where any correct oracle agrees with them).
+// the fast methods on well-conditioned cases (where any correct oracle agrees with them), and
+// the oracle's rounding search on its own.
 #include <catch2/catch.hpp>
 
 #include <gmpxx.h>
@@ -14,8 +15,10 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "../lib/oracle/src/internal.hpp"  // the oracle's rounding search, tested on its own
 #include "raykit/oracle.hpp"
 #include "raykit/raykit.hpp"
 #include "support/hexfloat.hpp"
@@ -47,15 +50,19 @@ Q3 qcross(const Q3& u, const Q3& v) {
 }
 
 // q rounded to T by MPFR (to nearest, ties to even, subnormals and overflow as IEEE 754).
+// MPFR's idiom: round to T's precision in the wide exponent range, then narrow the range to
+// T's and let check_range (overflow, underflow) and subnormalize finish with the ternary value,
+// so nothing is rounded twice (x_high itself may lie far outside T's range).
 template <class T>
 T mpfr_rounded(const mpfr_t x_high) {
   const mpfr_exp_t old_emin = mpfr_get_emin(), old_emax = mpfr_get_emax();
   const bool single = std::is_same_v<T, float>;
-  mpfr_set_emin(single ? -148 : -1073);
-  mpfr_set_emax(single ? 128 : 1024);
   mpfr_t x;
   mpfr_init2(x, std::numeric_limits<T>::digits);
   int inexact = mpfr_set(x, x_high, MPFR_RNDN);
+  mpfr_set_emin(single ? -148 : -1073);
+  mpfr_set_emax(single ? 128 : 1024);
+  inexact = mpfr_check_range(x, inexact, MPFR_RNDN);
   inexact = mpfr_subnormalize(x, inexact, MPFR_RNDN);
   const T result = single ? mpfr_get_flt(x, MPFR_RNDN) : static_cast<T>(mpfr_get_d(x, MPFR_RNDN));
   mpfr_clear(x);
@@ -155,7 +162,62 @@ Ray<T> random_bounds(std::mt19937_64& random, Ray<T> r) {
   return r;
 }
 
+// An exact number for the search's own test: mpq_class behind operators that return the type
+// itself (the search builds `k > 0 ? x * y : -(x * y)`, which gmpxx's expression templates
+// cannot type).
+struct Rational {
+  mpq_class value;
+  explicit Rational(double x) : value(x) {}
+  explicit Rational(mpq_class x) : value(std::move(x)) {}
+  friend Rational operator+(const Rational& x, const Rational& y) {
+    return Rational(mpq_class(x.value + y.value));
+  }
+  friend Rational operator*(const Rational& x, const Rational& y) {
+    return Rational(mpq_class(x.value * y.value));
+  }
+  friend Rational operator-(const Rational& x) { return Rational(mpq_class(-x.value)); }
+};
+
 }  // namespace
+
+// ---- the rounding search --------------------------------------------------------------------
+
+// round_to_nearest knows x only through exact comparisons; its estimate only says where to
+// start. From any estimate (the wrong sign and the far end of the range among them: from -max
+// to a positive x its gallop needs a step of 2^63, which once overflowed and never ended) it
+// returns MPFR's rounding of x, within its stated budget of about 130 comparisons; from a
+// close estimate within ~4.
+TEMPLATE_TEST_CASE("oracle: the rounding search from any estimate", "[oracle][selftest]", float,
+                   double) {
+  using T = TestType;
+  const double max = std::numeric_limits<double>::max();
+  const mpq_class third = mpq_class(1) / 3;
+  const std::vector<mpq_class> values{
+      mpq_class(std::ldexp(1.5, 232)) + third,  // far from any estimate on the other side
+      -mpq_class(std::ldexp(1.5, 232)) - third,
+      mpq_class(std::ldexp(1.0, -1070)) * third,  // subnormal in double, zero in float
+      mpq_class(1) + mpq_class(std::ldexp(1.0, -53)),  // a tie in double: to even, 1
+      mpq_class(max) * 2,                              // beyond both ranges: infinity
+      mpq_class(0),
+      third};
+  for (const mpq_class& x : values) {
+    const T expected = rounded<T>(x);
+    const double close = x.get_d();
+    for (const double estimate : {-max, max, -inf, inf, std::nan(""), 0.0, -close, close}) {
+      int comparisons = 0;
+      const auto sign_against = [&](const Rational& m) {
+        ++comparisons;
+        return sgn(mpq_class(x - m.value));
+      };
+      const T result = raykit::oracle::detail::round_to_nearest<T, Rational>(estimate, sign_against);
+      INFO("x " << x.get_d() << ", estimate " << estimate);
+      CHECK(hex(result) == hex(expected));  // also tells -0 from +0
+      CHECK(comparisons <= 130);
+      const bool close_in_range = std::abs(close) <= double(std::numeric_limits<T>::max());
+      if (estimate == close && close_in_range) CHECK(comparisons <= 4);
+    }
+  }
+}
 
 // ---- triangles ------------------------------------------------------------------------------
 
@@ -376,13 +438,23 @@ TEMPLATE_TEST_CASE("oracle: triangles against an mpq re-derivation", "[oracle][s
 
 namespace {
 
+// |o + t d - c|^2 - r^2 = A t^2 + 2 b t + C, exactly.
+struct SphereQuadratic {
+  mpq_class A, b, C;
+  int sign_at(const mpq_class& t) const { return sgn(mpq_class((A * t + 2 * b) * t + C)); }
+};
+template <class T>
+SphereQuadratic sphere_quadratic(const Ray<T>& r, const Sphere<T>& s) {
+  const Q3 d = q3(wide(r.dir)), f = sub(q3(wide(r.origin)), q3(wide(s.center)));
+  const mpq_class radius(double(s.radius));
+  return {qdot(d, d), qdot(f, d), qdot(f, f) - radius * radius};
+}
+
 // The smallest root of |o + t d - c|^2 = r^2 in [tmin, tmax], at 600 bits (exact coefficients,
 // Press's cancellation-free pair), rounded by MPFR. nullopt: no root in range.
 template <class T>
 std::optional<T> sphere_reference(const Ray<T>& r, const Sphere<T>& s, bool* entering) {
-  const Q3 d = q3(wide(r.dir)), f = sub(q3(wide(r.origin)), q3(wide(s.center)));
-  const mpq_class A = qdot(d, d), b = qdot(f, d),
-                  C = qdot(f, f) - mpq_class(double(s.radius)) * mpq_class(double(s.radius));
+  const auto [A, b, C] = sphere_quadratic(r, s);
   const mpq_class disc = b * b - A * C;
   if (disc < 0) return std::nullopt;
   mpfr_t sq, q, r1, r2, tmp;
@@ -490,6 +562,61 @@ TEMPLATE_TEST_CASE("oracle: spheres against an MPFR re-derivation", "[oracle][se
     REQUIRE(answer.entering == entering);
   }
   CHECK(hits > 5000);
+}
+
+// Rays and spheres whose coefficients leave double's range (|o - c|^2 - r^2 near -2^1315 or
+// -2^2048, products of components 2^-800 apart), so the oracle's root estimates in double are
+// inf or NaN; from such estimates its search once looped forever (fuzz_oracle timeouts, now
+// fuzz/corpus/fuzz_oracle/regression-oracle-sphere-extreme-spread-*). Each answer is checked
+// twice, independently of the oracle: against the 600-bit MPFR root, and exactly, by q changing
+// sign between the midpoints of t and its neighbours (so t is that root correctly rounded).
+TEST_CASE("oracle: spheres of extreme exponent spread", "[oracle][selftest]") {
+  struct Case {
+    Ray<double> ray;
+    Sphere<double> sphere;
+    double t;  // the answer, as derived from the two checks below
+    bool entering;
+  };
+  const double max = std::numeric_limits<double>::max();
+  const std::vector<Case> cases{
+      // the far root, from inside a ball of radius 2^657 whose centre is 2^-165 from the origin
+      {ray<double>({-0x1.d000000c3a9c3p-364, -0x1.d000000c3a93dp-364, 0x1.0008f73b58effp-399},
+                   {-0x1.1854eba9f1507p-711, -0x1.4091001ed82cep+425, 0x1.c41fe755914c8p-827},
+                   0x1.f04616a44edd8p-178, 0x1.538b1a7ca0eacp+677),
+       {{0x1.c580d5b699bp-165, -0x1.13944ad2cd5dap-545, -0x1.40db1a0cf24f3p-831}, 0x1.ef4c661c38576p+657},
+       0x1.8b89e3db9a3bbp+232, false},
+      // a line through a ball of radius DBL_MAX: the near root near -2^1021
+      {ray<double>({-0x1.7eeefa96p+2, -0x1.3754129ap+2, 0x1.010e6f8p+1},
+                   {0x1.83011f2148f82p+2, 0x1.b60e57cce9acbp+1, -0x1p+0}, -inf, inf),
+       {{-0x0p+0, -0x1.ffffffa8p+0, -0x1.fc004p+0}, max}, -0x1.23bee8a7e10e2p+1021, true},
+      // a ball of radius DBL_MAX centred at z = -DBL_MAX: its top, a hair from z = 0, at t = o.z
+      {ray<double>({-0x1.7ffffffdp+2, 0x1.ac69ebcp-1, -0x1.48059aecp+1},
+                   {0x1.d4478e3e12994p+0, -0x1.25fd5a2622a94p-1, -0x1p+0}, -inf, inf),
+       {{-0x1.fp-1, -0x1.f9b89904p+0, -max}, max}, -0x1.48059aecp+1, true},
+  };
+  const auto start = std::chrono::steady_clock::now();
+  for (const Case& c : cases) {
+    INFO(hex(c.ray) << " " << hex(c.sphere));
+    const auto answer = raykit::oracle::intersect(c.ray, c.sphere);
+    bool entering = false;
+    const std::optional<double> reference = sphere_reference(c.ray, c.sphere, &entering);
+    REQUIRE(reference.has_value());
+    CHECK(hex(*reference) == hex(c.t));
+    const SphereQuadratic q = sphere_quadratic(c.ray, c.sphere);
+    const mpq_class t(c.t);
+    const mpq_class below = (t + mpq_class(std::nextafter(c.t, -inf))) / 2;
+    const mpq_class above = (t + mpq_class(std::nextafter(c.t, inf))) / 2;
+    CHECK(q.sign_at(below) * q.sign_at(above) < 0);
+    CHECK(entering == c.entering);
+    REQUIRE(answer.hit);
+    CHECK(hex(answer.t) == hex(c.t));
+    CHECK(answer.entering == c.entering);
+    CHECK(raykit::oracle::do_intersect(c.ray, c.sphere));
+  }
+  // A budget, not a timing assertion (tests never fail on timing; ctest's timeout stops a hang):
+  // each case costs about a millisecond, where the search used to run for minutes.
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (seconds > 1) WARN("the extreme-spread spheres took " << seconds << " s (budget 1 s)");
 }
 
 // ---- planes ---------------------------------------------------------------------------------

@@ -3,13 +3,16 @@
 // floating-point number (an arbitrary-precision integer times a power of two; sums, differences
 // and products of doubles are exact in it, and its sign is exact). The hit decisions made here
 // are compared with CGAL's kernel (cgal_kernel.cpp) on every call; the t values and
-// barycentrics are rounded by exact comparisons (internal.hpp, round_to_nearest).
+// barycentrics are rounded by exact comparisons (internal.hpp, round_to_nearest) started from
+// estimates in double, or in MPFR where double's exponent range cannot hold the exact values.
 #include <CGAL/Gmpq.h>
 #include <CGAL/Mpzf.h>
+#include <mpfr.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -70,10 +73,81 @@ struct QuotientSign {
   int operator()(const NT& m) const { return sign(numerator - m * denominator) * sign(denominator); }
 };
 
+// ---- starting points of the rounding searches -----------------------------------------------
+//
+// round_to_nearest is exact from any estimate, but a far one costs up to ~130 exact comparisons
+// where one within a few ulps costs ~4. The doubles of the exact values give such estimates
+// while each is zero or a normal double; beyond that (|o - c|^2 - r^2 for r near DBL_MAX is
+// -inf in double, products of tiny numbers are 0, inf / inf is NaN) the same formula runs in
+// MPFR, whose exponent range is practically unbounded, from the exact values.
+
+// x's double when it carries x to double's full precision: x is zero or its double is normal.
+std::optional<double> full_precision_double(const NT& x) {
+  const double value = x.to_double();
+  if (x.is_zero() || std::isnormal(value)) return value;
+  return std::nullopt;
+}
+
+// An MPFR number of 64 bits with the operations the estimates use.
+class Wide {
+ public:
+  explicit Wide(const NT& exact) : Wide() {
+    mpq_t rational;
+    mpq_init(rational);
+    exact.export_to_mpq_t(rational);
+    mpfr_set_q(value_, rational, MPFR_RNDN);
+    mpq_clear(rational);
+  }
+  Wide(const Wide& other) : Wide() { mpfr_set(value_, other.value_, MPFR_RNDN); }
+  Wide& operator=(const Wide&) = delete;
+  ~Wide() { mpfr_clear(value_); }
+
+  friend Wide operator+(const Wide& x, const Wide& y) { return apply(mpfr_add, x, y); }
+  friend Wide operator/(const Wide& x, const Wide& y) { return apply(mpfr_div, x, y); }
+  friend Wide operator-(const Wide& x) {
+    Wide result;
+    mpfr_neg(result.value_, x.value_, MPFR_RNDN);
+    return result;
+  }
+  friend Wide sqrt(const Wide& x) {
+    Wide result;
+    mpfr_sqrt(result.value_, x.value_, MPFR_RNDN);
+    return result;
+  }
+  friend Wide copysign(const Wide& magnitude, const Wide& sign_source) {
+    return apply(mpfr_copysign, magnitude, sign_source);
+  }
+  friend bool operator<(const Wide& x, const Wide& y) {
+    return mpfr_less_p(x.value_, y.value_) != 0;
+  }
+  friend bool is_zero(const Wide& x) { return mpfr_zero_p(x.value_) != 0; }
+  friend double to_double(const Wide& x) { return mpfr_get_d(x.value_, MPFR_RNDN); }
+
+ private:
+  Wide() { mpfr_init2(value_, 64); }
+  template <class Operation>
+  static Wide apply(Operation operation, const Wide& x, const Wide& y) {
+    Wide result;
+    operation(result.value_, x.value_, y.value_, MPFR_RNDN);
+    return result;
+  }
+  mpfr_t value_;
+};
+bool is_zero(double x) { return x == 0; }
+double to_double(double x) { return x; }
+
+// numerator / denominator (denominator != 0) to within a few ulps.
+double quotient_estimate(const NT& numerator, const NT& denominator) {
+  const std::optional<double> n = full_precision_double(numerator),
+                              d = full_precision_double(denominator);
+  if (n && d && std::isfinite(*n / *d)) return *n / *d;
+  return to_double(Wide(numerator) / Wide(denominator));
+}
+
 template <class T>
 T round_quotient(const NT& numerator, const NT& denominator) {
-  const double estimate = numerator.to_double() / denominator.to_double();
-  return detail::round_to_nearest<T, NT>(estimate, QuotientSign{numerator, denominator});
+  return detail::round_to_nearest<T, NT>(quotient_estimate(numerator, denominator),
+                                         QuotientSign{numerator, denominator});
 }
 
 // t = numerator / denominator within [tmin, tmax] (infinite bounds are no bounds).
@@ -376,6 +450,35 @@ struct SphereQuadratic {
   }
 };
 
+// The starting points of the searches for the two roots: Press et al.'s pair (no cancellation)
+// from the exact coefficients rounded once each, in R = double or Wide (discriminant >= 0).
+struct RootEstimates {
+  double near, far;
+};
+template <class R>
+RootEstimates root_estimates(const R& A, const R& b, const R& C, const R& discriminant) {
+  using std::copysign, std::sqrt;
+  const R q = -(b + copysign(sqrt(discriminant), b));
+  if (is_zero(q)) {  // b = 0 and a double root at the vertex t = 0
+    return {0.0, 0.0};
+  }
+  const R first = q / A, second = C / q;
+  if (second < first) return {to_double(second), to_double(first)};
+  return {to_double(first), to_double(second)};
+}
+RootEstimates root_estimates(const SphereQuadratic& quadratic) {
+  const std::optional<double> A = full_precision_double(quadratic.A),
+                              b = full_precision_double(quadratic.b),
+                              C = full_precision_double(quadratic.C),
+                              discriminant = full_precision_double(quadratic.discriminant);
+  if (A && b && C && discriminant) {
+    const RootEstimates estimates = root_estimates(*A, *b, *C, *discriminant);
+    if (std::isfinite(estimates.near) && std::isfinite(estimates.far)) return estimates;
+  }
+  return root_estimates(Wide(quadratic.A), Wide(quadratic.b), Wide(quadratic.C),
+                        Wide(quadratic.discriminant));
+}
+
 template <class T>
 SphereAnswer<T> sphere_answer(const RayD& ray, const Vec3<double>& center, double radius) {
   SphereAnswer<T> answer;
@@ -412,23 +515,14 @@ SphereAnswer<T> sphere_answer(const RayD& ray, const Vec3<double>& center, doubl
   if (!hit) return answer;
   answer.hit = true;
   answer.entering = near_in && discriminant_sign > 0;
-  // Press et al.'s root pair from the exact coefficients rounded once each (no cancellation);
-  // only the starting point of the exact rounding search.
-  const double A = quadratic.A.to_double(), b = quadratic.b.to_double(),
-               C = quadratic.C.to_double(), disc = quadratic.discriminant.to_double();
-  const double q = -(b + std::copysign(std::sqrt(disc), b));
-  double near_estimate = -b / A, far_estimate = -b / A;
-  if (q != 0) {
-    near_estimate = std::fmin(q / A, C / q);
-    far_estimate = std::fmax(q / A, C / q);
-  }
+  const RootEstimates estimates = root_estimates(quadratic);
   if (near_in) {
     const auto against = [&](const NT& m) { return quadratic.near_against(m); };
-    answer.t = detail::round_to_nearest<T, NT>(near_estimate, against);
+    answer.t = detail::round_to_nearest<T, NT>(estimates.near, against);
     answer.t_at_bound = (!low_open && against(tmin) == 0) || (!high_open && against(tmax) == 0);
   } else {
     const auto against = [&](const NT& m) { return quadratic.far_against(m); };
-    answer.t = detail::round_to_nearest<T, NT>(far_estimate, against);
+    answer.t = detail::round_to_nearest<T, NT>(estimates.far, against);
     answer.t_at_bound = (!low_open && against(tmin) == 0) || (!high_open && against(tmax) == 0);
   }
   return answer;

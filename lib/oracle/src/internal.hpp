@@ -56,7 +56,8 @@ std::string hex(const RayD& ray);
 // type). The estimate (any double near x, NaN allowed) only decides where the search starts:
 // the result is found by exact comparisons alone (a galloping search from the estimate, then
 // bisection over the ordered T values, then one midpoint comparison), so it is correct however
-// bad the estimate is; a good estimate makes it cost ~4 comparisons.
+// bad the estimate is; an estimate within a few ulps makes it cost ~4 comparisons, the worst
+// (the wrong sign, NaN) about 130.
 
 template <class T>
 struct Bits;
@@ -97,6 +98,13 @@ T round_to_nearest(double estimate, const SignAgainst& sign_against) {
     if (k <= -inf_key) return true;
     return sign_against(NT(static_cast<double>(value_of_key<T>(k)))) >= 0;
   };
+  // The keys span [-inf_key, inf_key], nearly 2^64 of them: from an estimate on the wrong side
+  // of zero (-max for a positive x) the gallop needs a step of 2^63, beyond int64. So the step
+  // saturates at inf_key, which keeps every key sum below and the bracket's width in range (the
+  // unsaturated step overflowed, undefined behaviour, and in practice the search never ended).
+  const auto doubled = [inf_key](std::int64_t step) {
+    return step > inf_key / 2 ? inf_key : 2 * step;
+  };
   std::int64_t start = 0;
   if (!std::isnan(estimate)) {
     const T guess = static_cast<T>(
@@ -112,8 +120,8 @@ T round_to_nearest(double estimate, const SignAgainst& sign_against) {
     hi = start + 1;
     while (hi < inf_key && at_least(hi)) {
       lo = hi;
-      step *= 2;
-      hi = hi + step > inf_key ? inf_key : hi + step;
+      step = doubled(step);
+      hi = hi > inf_key - step ? inf_key : hi + step;
     }
   } else {
     hi = start;
@@ -121,8 +129,8 @@ T round_to_nearest(double estimate, const SignAgainst& sign_against) {
     lo = start - 1;
     while (lo > -inf_key && !at_least(lo)) {
       hi = lo;
-      step *= 2;
-      lo = lo - step < -inf_key ? -inf_key : lo - step;
+      step = doubled(step);
+      lo = lo < -inf_key + step ? -inf_key : lo - step;
     }
   }
   while (hi - lo > 1) {
