@@ -1,12 +1,15 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <optional>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -644,6 +647,151 @@ TEMPLATE_TEST_CASE("polygon: large polygons (heap workspace) and triangles", "[s
       CHECK(hits(at_vertex, vertices, raykit::triangulated));
       CHECK_FALSE(hits(at_vertex, vertices, raykit::projected));
     }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// triangulate(): the triangles of `triangulated`, as index triples
+
+namespace {
+
+using Triangles = std::vector<std::array<std::size_t, 3>>;
+
+// Twice the signed area of the outline (shoelace) and of the triangles over its vertices; exact
+// for the small dyadic outlines used here.
+double twice_area(const Outline& outline) {
+  double sum = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const auto& [ax, ay] = outline[i];
+    const auto& [bx, by] = outline[(i + 1) % outline.size()];
+    sum += ax * by - bx * ay;
+  }
+  return sum;
+}
+double twice_area(const Outline& outline, const std::array<std::size_t, 3>& triangle) {
+  return twice_area(Outline{outline[triangle[0]], outline[triangle[1]], outline[triangle[2]]});
+}
+
+// A topological triangulation of the n-gon: n - 2 triangles of distinct polygon vertices whose
+// directed edges are every polygon edge once (so the winding is the polygon's) and every other
+// edge once in each direction (a diagonal shared by two triangles). "" or the problem.
+std::string triangulation_problem(std::size_t n, const Triangles& triangles) {
+  if (triangles.size() != n - 2) return std::to_string(triangles.size()) + " triangles";
+  std::map<std::pair<std::size_t, std::size_t>, int> directed;
+  for (const auto& t : triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || std::max({t[0], t[1], t[2]}) >= n) {
+      return "a triangle of repeated or foreign vertices";
+    }
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (directed[{i, (i + 1) % n}] != 1) return "polygon edge " + std::to_string(i) + " not once";
+  }
+  for (const auto& [edge, uses] : directed) {
+    const bool polygon_edge = edge.second == (edge.first + 1) % n;
+    if (!polygon_edge && (uses != 1 || directed[{edge.second, edge.first}] != 1)) {
+      return "diagonal " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+             " not shared by two triangles";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("polygon: triangulate covers simple polygons with their own vertices", "[unit]",
+                   float, double) {
+  using T = TestType;
+  using raykit::TriangulationOutcome;
+  // Collinear corners give zero-area triangles, which are kept so that the topology is whole.
+  const Outline square_with_midpoint{{0, 0}, {2, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const Outline l_with_midpoint{{0, 0}, {2, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+  for (const Outline& outline :
+       {square, pentagon, l_shape, four_point_star, square_with_midpoint, l_with_midpoint}) {
+    for (const bool backwards : {false, true}) {
+      Outline ordered = outline;
+      if (backwards) std::reverse(ordered.begin(), ordered.end());
+      for (const std::size_t dropped : {0, 1, 2}) {
+        INFO("outline of " << ordered.size() << (backwards ? " clockwise" : "") << ", dropped "
+                           << dropped);
+        const auto vertices = embed<T>(ordered, dropped, 0.75);
+        Triangles triangles{{7, 7, 7}};  // kept: triangulate appends
+        REQUIRE(raykit::triangulate(view(vertices), triangles) == TriangulationOutcome::complete);
+        REQUIRE(triangles.front() == std::array<std::size_t, 3>{7, 7, 7});
+        triangles.erase(triangles.begin());
+        CHECK(triangulation_problem(ordered.size(), triangles) == "");
+        double sum = 0;
+        for (const auto& triangle : triangles) {
+          const double area = twice_area(ordered, triangle);
+          CHECK(area * twice_area(ordered) >= 0);  // none against the polygon's winding
+          sum += area;
+        }
+        CHECK(sum == twice_area(ordered));
+      }
+    }
+  }
+  // A convex polygon is the fan from vertex 0, exactly the triangles `triangulated` tests.
+  Triangles fan;
+  REQUIRE(raykit::triangulate(view(embed<T>(pentagon)), fan) == TriangulationOutcome::complete);
+  CHECK(fan == Triangles{{0, 1, 2}, {0, 2, 3}, {0, 3, 4}});
+}
+
+TEMPLATE_TEST_CASE("polygon: triangulate refuses what ear clipping cannot split", "[special]",
+                   float, double) {
+  using T = TestType;
+  using raykit::TriangulationOutcome;
+  const T inf = std::numeric_limits<T>::infinity();
+  const auto outcome = [](const Vertices<T>& vertices) {
+    Triangles triangles;
+    const TriangulationOutcome result = raykit::triangulate(view(vertices), triangles);
+    CHECK(triangles.empty());  // nothing appended unless complete
+    return result;
+  };
+  CHECK(outcome(embed<T>(bow_tie)) == TriangulationOutcome::not_simple);
+  CHECK(outcome(embed<T>(pentagram)) == TriangulationOutcome::not_simple);
+  // Touching itself at a vertex (two squares sharing the corner (2, 2)): not simple either.
+  CHECK(outcome(embed<T>(Outline{{0, 0}, {2, 0}, {2, 2}, {4, 2}, {4, 4}, {2, 4}, {2, 2}, {0, 2}})) ==
+        TriangulationOutcome::not_simple);
+  CHECK(outcome(embed<T>(symmetric_bow_tie)) == TriangulationOutcome::degenerate);
+  CHECK(outcome(embed<T>(Outline{{0, 0}, {1, 1}, {3, 3}, {2, 2}})) ==
+        TriangulationOutcome::degenerate);
+  CHECK(outcome(embed<T>(Outline{{0, 0}, {1, 0}})) == TriangulationOutcome::degenerate);
+  CHECK(outcome(Vertices<T>{{0, 0, 0}, {inf, 0, 0}, {0, 1, 0}}) == TriangulationOutcome::degenerate);
+  Triangles untouched;
+  CHECK(raykit::triangulate(PolygonView<T>{nullptr, 5}, untouched) == TriangulationOutcome::degenerate);
+}
+
+TEMPLATE_TEST_CASE("polygon: triangulate on random star-shaped polygons", "[special]", float,
+                   double) {
+  using T = TestType;
+  std::mt19937_64 random(20240917);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t count = 4 + trial % 70;
+    Outline outline;
+    for (const double angle : star_angles(count, random)) {
+      const double radius = 1 + 7 * unit(random);
+      outline.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+    }
+    const auto vertices = embed<T>(outline, trial % 3);
+    Outline rounded;  // the coordinates the triangulation saw
+    for (const auto& v : vertices) {
+      const auto projected = raykit::DominantProjection{std::size_t(trial % 3)}(v);
+      rounded.emplace_back(projected.x, projected.y);
+    }
+    INFO("trial " << trial << ", " << count << " vertices");
+    Triangles triangles;
+    REQUIRE(raykit::triangulate(view(vertices), triangles) == raykit::TriangulationOutcome::complete);
+    CHECK(triangulation_problem(count, triangles) == "");
+    double sum = 0, magnitude = 0;
+    for (const auto& triangle : triangles) {
+      const double area = twice_area(rounded, triangle);
+      sum += area;
+      magnitude += std::abs(area);
+    }
+    // The triangles tile the polygon: no overlap (the absolute areas add up too) and no gap.
+    CHECK(sum == Approx(twice_area(rounded)).epsilon(1e-12));
+    CHECK(magnitude == Approx(twice_area(rounded)).epsilon(1e-12));
   }
 }
 

@@ -88,6 +88,7 @@
 #include <new>
 #include <optional>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "raykit/exact/double_double.hpp"
@@ -163,7 +164,31 @@ template <class T>
   return plane;
 }
 
+// What splitting a polygon into triangles (`triangulated`, and triangulate() below) came to.
+enum class TriangulationOutcome {
+  complete,    // the triangles cover the polygon
+  stopped,     // the receiver of the triangles asked to stop (internal; triangulate() never)
+  degenerate,  // no area: fewer than 3 vertices, a non-finite vertex, a zero or non-finite
+               // Newell normal, or fewer than 3 distinct vertices in the projection
+  not_simple,  // two edges cross, touch or fold back onto each other
+  no_ear,      // rounding left no ear (only a nearly degenerate polygon)
+};
+
 namespace detail {
+
+// The dominant projection of a polygon with (Newell) normal `normal`, and its winding there:
+// the projection keeps counter-clockwise polygons counter-clockwise exactly when
+// normal[dropped] > 0 (projection.hpp), and Newell's normal sees the polygon counter-clockwise.
+struct PolygonProjection {
+  DominantProjection projection;
+  bool counter_clockwise;
+};
+
+template <class T>
+[[nodiscard]] PolygonProjection polygon_projection(const Vec3<T>& normal) noexcept {
+  const DominantProjection projection = DominantProjection::of_normal(normal);
+  return {projection, normal[projection.dropped] > 0};
+}
 
 // The part both methods share: the ray's hit on the polygon's plane, and that point in the
 // dominant projection together with the polygon's winding there.
@@ -185,11 +210,9 @@ template <class T>
   if (!hit) return std::nullopt;
   const Vec3<T> point = point_at(ray, hit->t);
   if (!is_finite(point)) return std::nullopt;  // t * dir overflowed
-  const DominantProjection projection = DominantProjection::of_normal(plane->normal);
-  // The projection keeps counter-clockwise polygons counter-clockwise exactly when
-  // normal[dropped] > 0 (projection.hpp), and Newell's normal sees the polygon counter-clockwise.
-  return PlaneHitInProjection<T>{hit->t, projection, projection(point),
-                                 plane->normal[projection.dropped] > 0};
+  const PolygonProjection in_projection = polygon_projection(plane->normal);
+  return PlaneHitInProjection<T>{hit->t, in_projection.projection,
+                                 in_projection.projection(point), in_projection.counter_clockwise};
 }
 
 // The crossings test (Haines, GG IV; the Jordan curve theorem: a ray from p crosses the
@@ -286,20 +309,54 @@ template <class T>
   return have_previous && u_sign_changes <= 2 && v_sign_changes <= 2;
 }
 
-// A convex polygon is the fan of triangles (0, i, i + 1); the diagonals from vertex 0 are
-// shared by consecutive triangles. Zero-area (or rounding-inverted) triangles are skipped:
-// they cover nothing their neighbours do not.
+// Triangles are handed one by one to a receiver, emit(i, j, k, has_area): i, j, k index the
+// polygon's vertices, in the polygon's winding, and has_area says that the triangle turns the
+// polygon's way in the projection (strictly). Triangles without area (a straight-on vertex,
+// collinear fan corners, a fan triangle that rounding turned over) are handed over too, with
+// has_area false: the point tests skip them, and a mesh made of the triangles keeps every
+// polygon edge in exactly one triangle and every diagonal in two. emit returns true to stop.
+template <class Emit>
+inline constexpr bool emits_without_throwing =
+    noexcept(std::declval<Emit&>()(std::size_t{}, std::size_t{}, std::size_t{}, true));
+
+// The receiver of the point tests: stops at the first triangle with area that holds the point.
 template <class T>
-[[nodiscard]] bool fan_contains(const PolygonView<T>& polygon, DominantProjection projection,
-                                const Vec2<T>& point, bool counter_clockwise) noexcept {
+[[nodiscard]] auto point_in_triangle_receiver(const PolygonView<T>& polygon,
+                                              DominantProjection projection, const Vec2<T>& point,
+                                              bool counter_clockwise) noexcept {
+  return [&polygon, projection, &point, counter_clockwise](std::size_t i, std::size_t j,
+                                                           std::size_t k, bool has_area) noexcept {
+    return has_area && closed_triangle_contains(projection(polygon.vertices[i]),
+                                                projection(polygon.vertices[j]),
+                                                projection(polygon.vertices[k]), point,
+                                                counter_clockwise);
+  };
+}
+
+// A convex polygon is the fan of triangles (0, i, i + 1); the diagonals from vertex 0 are
+// shared by consecutive triangles. A zero-area (or rounding-inverted) triangle covers nothing
+// its neighbours do not.
+template <class T, class Emit>
+[[nodiscard]] TriangulationOutcome emit_fan(const PolygonView<T>& polygon,
+                                            DominantProjection projection, bool counter_clockwise,
+                                            Emit& emit) noexcept(emits_without_throwing<Emit>) {
   const Vec2<T> apex = projection(polygon.vertices[0]);
   for (std::size_t i = 1; i + 1 < polygon.count; ++i) {
     const Vec2<T> b = projection(polygon.vertices[i]);
     const Vec2<T> c = projection(polygon.vertices[i + 1]);
-    if (!turns_with_winding(apex, b, c, counter_clockwise)) continue;
-    if (closed_triangle_contains(apex, b, c, point, counter_clockwise)) return true;
+    if (emit(std::size_t{0}, i, i + 1, turns_with_winding(apex, b, c, counter_clockwise))) {
+      return TriangulationOutcome::stopped;
+    }
   }
-  return false;
+  return TriangulationOutcome::complete;
+}
+
+template <class T>
+[[nodiscard]] bool fan_contains(const PolygonView<T>& polygon, DominantProjection projection,
+                                const Vec2<T>& point, bool counter_clockwise) noexcept {
+  auto contains = point_in_triangle_receiver(polygon, projection, point, counter_clockwise);
+  return emit_fan(polygon, projection, counter_clockwise, contains) ==
+         TriangulationOutcome::stopped;
 }
 
 // The closed segments pq and rs meet (cross, touch or overlap).
@@ -320,50 +377,52 @@ template <class T>
          (p_side == 0 && within_box(r, s, p)) || (q_side == 0 && within_box(r, s, q));
 }
 
-// Ear clipping over the polygon with consecutive repeated vertices removed. `workspace` holds
-// 4 * polygon.count indices. Returns whether the point is in one of the closed ears; a
-// polygon that is not simple, or in which rounding leaves no ear, is decided by the crossings
-// test instead (the even-odd rule, exactly what `projected` answers).
-template <class T>
-[[nodiscard]] bool ear_clipping_contains(const PolygonView<T>& polygon, DominantProjection projection,
-                                         const Vec2<T>& point, bool counter_clockwise,
-                                         std::size_t* workspace) noexcept {
+// Ear clipping over the polygon with consecutive repeated vertices removed (they get no
+// triangle, so a polygon with such vertices gets fewer than count - 2). `workspace` holds
+// 4 * polygon.count indices. A polygon that is not simple emits nothing (not_simple); one in
+// which rounding leaves no ear stops with no_ear after the ears it did clip.
+template <class T, class Emit>
+[[nodiscard]] TriangulationOutcome emit_ears(const PolygonView<T>& polygon,
+                                             DominantProjection projection, bool counter_clockwise,
+                                             std::size_t* workspace,
+                                             Emit& emit) noexcept(emits_without_throwing<Emit>) {
   const std::size_t n = polygon.count;
   std::size_t* const vertex = workspace;        // polygon index of each kept vertex
   std::size_t* const previous = workspace + n;  // the remaining polygon as a doubly linked ring
   std::size_t* const next = workspace + 2 * n;
   std::size_t* const state = workspace + 3 * n;  // ear state of each kept vertex
   const auto at = [&](std::size_t k) { return projection(polygon.vertices[vertex[k]]); };
-  const auto even_odd = [&] { return crossings_contain(polygon, projection, point); };
 
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (m == 0 || projection(polygon.vertices[i]) != at(m - 1)) vertex[m++] = i;
   }
   while (m > 1 && at(m - 1) == at(0)) --m;
-  if (m < 3) return false;
+  if (m < 3) return TriangulationOutcome::degenerate;
 
   // Simple: no two non-adjacent edges meet and no two adjacent edges fold onto each other.
   // O(m^2), the order of the clipping itself. Meisters' two-ears theorem guarantees an ear
   // in every simple polygon; without simplicity, clipping could cover regions even-odd leaves
-  // out (a pentagram's centre), so such input goes to the crossings test.
+  // out (a pentagram's centre), so such input is refused.
   for (std::size_t k = 0; k < m; ++k) {
     const Vec2<T> p = at(k), q = at(k + 1 == m ? 0 : k + 1);
     const Vec2<T> after = at(k + 2 >= m ? k + 2 - m : k + 2);
     if (orient2d(p, q, after) == 0 &&
         (p.x - q.x) * (after.x - q.x) + (p.y - q.y) * (after.y - q.y) > 0) {
-      return even_odd();  // the edge after q doubles back along pq
+      return TriangulationOutcome::not_simple;  // the edge after q doubles back along pq
     }
     for (std::size_t l = k + 2; l < m; ++l) {
       if (k == 0 && l == m - 1) continue;  // adjacent through vertex 0
-      if (closed_segments_meet(p, q, at(l), at(l + 1 == m ? 0 : l + 1))) return even_odd();
+      if (closed_segments_meet(p, q, at(l), at(l + 1 == m ? 0 : l + 1))) {
+        return TriangulationOutcome::not_simple;
+      }
     }
   }
 
   constexpr std::size_t not_an_ear = 0, ear = 1, straight = 2;
   // Vertex k is an ear when it turns the polygon's way and no other remaining vertex lies in
-  // the closed triangle (previous, k, next); a straight-on vertex is clipped without a
-  // triangle (it covers no area). Closed, so a vertex touching the would-be diagonal blocks it.
+  // the closed triangle (previous, k, next); a straight-on vertex is clipped with a zero-area
+  // triangle. Closed, so a vertex touching the would-be diagonal blocks it.
   const auto ear_state = [&](std::size_t k) -> std::size_t {
     const Vec2<T> a = at(previous[k]), b = at(k), c = at(next[k]);
     const T turn = orient2d(a, b, c);
@@ -388,9 +447,8 @@ template <class T>
   bool rejudged = false;
   while (remaining > 3) {
     if (state[k] != not_an_ear) {
-      if (state[k] == ear &&
-          closed_triangle_contains(at(previous[k]), at(k), at(next[k]), point, counter_clockwise)) {
-        return true;
+      if (emit(vertex[previous[k]], vertex[k], vertex[next[k]], state[k] == ear)) {
+        return TriangulationOutcome::stopped;
       }
       const std::size_t before = previous[k], after = next[k];
       next[before] = after;
@@ -411,12 +469,34 @@ template <class T>
       steps_without_ear = 0;
       rejudged = true;
     } else {
-      return even_odd();  // no ear: only rounding in a nearly degenerate polygon gets here
+      return TriangulationOutcome::no_ear;  // only rounding in a nearly degenerate polygon
     }
   }
-  const Vec2<T> a = at(previous[k]), b = at(k), c = at(next[k]);
-  return turns_with_winding(a, b, c, counter_clockwise) &&
-         closed_triangle_contains(a, b, c, point, counter_clockwise);
+  const bool has_area = turns_with_winding(at(previous[k]), at(k), at(next[k]), counter_clockwise);
+  return emit(vertex[previous[k]], vertex[k], vertex[next[k]], has_area)
+             ? TriangulationOutcome::stopped
+             : TriangulationOutcome::complete;
+}
+
+// Whether the point is in one of the closed ears; a polygon that is not simple, or in which
+// rounding leaves no ear, is decided by the crossings test instead (the even-odd rule, exactly
+// what `projected` answers).
+template <class T>
+[[nodiscard]] bool ear_clipping_contains(const PolygonView<T>& polygon, DominantProjection projection,
+                                         const Vec2<T>& point, bool counter_clockwise,
+                                         std::size_t* workspace) noexcept {
+  auto contains = point_in_triangle_receiver(polygon, projection, point, counter_clockwise);
+  switch (emit_ears(polygon, projection, counter_clockwise, workspace, contains)) {
+    case TriangulationOutcome::stopped:
+      return true;
+    case TriangulationOutcome::not_simple:
+    case TriangulationOutcome::no_ear:
+      return crossings_contain(polygon, projection, point);
+    case TriangulationOutcome::complete:
+    case TriangulationOutcome::degenerate:
+      break;
+  }
+  return false;
 }
 
 // Up to this many vertices the ear-clipping indices live on the stack (4 * 64 indices, 2 KiB).
@@ -983,6 +1063,42 @@ template <class T>
 [[nodiscard]] std::optional<PolygonHit<T>> intersect(const Ray<T>& ray,
                                                      const PolygonView<T>& polygon) noexcept {
   return intersect(ray, polygon, projected);
+}
+
+// The triangles `triangulated` tests the point against, for callers that need them (lib/mesh
+// splits a file's polygons with them): in the dominant projection of the Newell normal, the fan
+// (0, i, i + 1) for convex input, else ear clipping. Appended to `triangles` as indices into
+// the polygon's vertices, in the polygon's winding, only when the outcome is complete; then
+// count - 2 of them, fewer only when consecutive vertices coincide in the projection (they get
+// none). Zero-area triangles are included (a straight-on vertex, collinear fan corners), so
+// every polygon edge lies in exactly one triangle and every diagonal in two. O(count^2);
+// allocates the ear-clipping indices for a non-convex polygon (std::bad_alloc propagates).
+template <class T>
+[[nodiscard]] TriangulationOutcome triangulate(const PolygonView<T>& polygon,
+                                               std::vector<std::array<std::size_t, 3>>& triangles) {
+  if (polygon.vertices == nullptr || polygon.count < 3) return TriangulationOutcome::degenerate;
+  for (std::size_t i = 0; i < polygon.count; ++i) {
+    if (!is_finite(polygon.vertices[i])) return TriangulationOutcome::degenerate;
+  }
+  const Vec3<T> normal = newell_normal(polygon);
+  if (!is_finite(normal) || is_zero(normal)) return TriangulationOutcome::degenerate;
+  const detail::PolygonProjection in_projection = detail::polygon_projection(normal);
+  const std::size_t kept = triangles.size();
+  const auto append = [&triangles](std::size_t i, std::size_t j, std::size_t k, bool) {
+    triangles.push_back({i, j, k});
+    return false;
+  };
+  TriangulationOutcome outcome;
+  if (detail::is_convex(polygon, in_projection.projection, in_projection.counter_clockwise)) {
+    outcome = detail::emit_fan(polygon, in_projection.projection, in_projection.counter_clockwise,
+                               append);
+  } else {
+    std::vector<std::size_t> workspace(4 * polygon.count);
+    outcome = detail::emit_ears(polygon, in_projection.projection, in_projection.counter_clockwise,
+                                workspace.data(), append);
+  }
+  if (outcome != TriangulationOutcome::complete) triangles.resize(kept);
+  return outcome;
 }
 
 }  // namespace raykit
