@@ -9,7 +9,7 @@ foreach(source IN LISTS raykit_test_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(NOT name STREQUAL "watertight_test")  # discovered at the end, with its data fixture
+  if(NOT name MATCHES "^(watertight|mesh)_test$")  # discovered below, with their data fixtures
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -67,3 +67,31 @@ add_test(NAME watertight.fetch_test_data
 set_tests_properties(watertight.fetch_test_data PROPERTIES FIXTURES_SETUP raykit_test_data)
 catch_discover_tests(watertight_test TEST_PREFIX "watertight_test: "
   PROPERTIES FIXTURES_REQUIRED raykit_test_data)
+
+# include/raykit/eigen.hpp (the only header that includes Eigen).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(eigen_test PRIVATE Eigen3::Eigen)
+add_test(NAME eigen.core_headers_without_eigen
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core_headers_without_eigen.cmake)
+
+# lib/mesh. The test writes OM files with OpenMesh's own writer (OpenMeshCore, whose headers
+# trip GCC 12's -Wmaybe-uninitialized inside OpenMesh's code, as in lib/mesh/CMakeLists.txt),
+# and loads from several threads. Its real meshes come from three fetch scripts run first as
+# fixtures (each succeeds, loudly, when the download is impossible; the test then skips that
+# data with a warning): the CGAL demo meshes (above), the glmark2 bunny, and the
+# assimp-testmodels robustness corpus.
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(mesh_test PRIVATE raykit::mesh OpenMeshCore Threads::Threads)
+target_compile_definitions(mesh_test PRIVATE
+  RAYKIT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_source_files_properties(mesh_test.cpp PROPERTIES COMPILE_OPTIONS
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+add_test(NAME mesh.fetch_bench_data COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fetch-bench-data.sh)
+set_tests_properties(mesh.fetch_bench_data PROPERTIES FIXTURES_SETUP raykit_bench_data)
+add_test(NAME mesh.fetch_mesh_test_data
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fetch-mesh-test-data.sh)
+set_tests_properties(mesh.fetch_mesh_test_data PROPERTIES FIXTURES_SETUP raykit_mesh_test_data)
+catch_discover_tests(mesh_test TEST_PREFIX "mesh_test: "
+  PROPERTIES FIXTURES_REQUIRED "raykit_test_data;raykit_bench_data;raykit_mesh_test_data")

@@ -1046,16 +1046,16 @@ TEMPLATE_TEST_CASE("triangle: exact bounds, parallel rays and culling", "[specia
   }
 }
 
-TEMPLATE_TEST_CASE("triangle: exact degenerate triangles never hit", "[special]", float, double) {
-  using T = TestType;
-  const T inf = std::numeric_limits<T>::infinity();
+namespace {
+
+// Zero-area triangles: collinear or coincident vertices; from index 6 on, exactly collinear
+// vertices (found by a search, checked below) whose rounded differences are not collinear.
+template <class T>
+std::vector<Triangle<T>> zero_area_triangles() {
   std::vector<Triangle<T>> degenerate{
       {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}},  {{0, 0, 0}, {1, 2, 3}, {2, 4, 6}},
       {{0, 0, 0}, {4, 0, 0}, {4, 0, 0}},  {{0, 0, 0}, {0, 0, 0}, {0, 4, 0}},
       {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}},  {{-3, 1, 2}, {1, 3, 2}, {5, 5, 2}}};
-  // Exactly collinear vertices (found by a search, checked below) whose rounded differences are
-  // not collinear: the fast methods' floating-point zero-area test accepts them, the exact
-  // methods see zero area.
   if constexpr (std::is_same_v<T, float>) {
     degenerate.push_back({{-0x1.55fbp-2f, -0x1.8f0b8p-5f, 0x1.3b712p+0f},
                           {-0x1.43c2ep+1f, 0x1.99f1p-10f, -0x1.8eee6p-2f},
@@ -1077,6 +1077,17 @@ TEMPLATE_TEST_CASE("triangle: exact degenerate triangles never hit", "[special]"
                           {-0x1.244d2caa853p-3, -0x1.eca9933d2accp+4, -0x1.3f61f948a59ep+5},
                           {0x1.f26744b6494dep-5, 0x1.178d3f92622ecp+5, 0x1.d59dea54e9e4p+4}});
   }
+  return degenerate;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("triangle: exact degenerate triangles never hit", "[special]", float, double) {
+  using T = TestType;
+  const T inf = std::numeric_limits<T>::infinity();
+  // From index 6 on the fast methods' floating-point zero-area test accepts them, the exact
+  // methods see zero area.
+  const std::vector<Triangle<T>> degenerate = zero_area_triangles<T>();
   for (std::size_t i = 6; i < degenerate.size(); ++i) {
     const Triangle<T>& tri = degenerate[i];
     for (std::size_t k = 0; k < 3; ++k)
@@ -1107,6 +1118,26 @@ TEMPLATE_TEST_CASE("triangle: exact degenerate triangles never hit", "[special]"
     }
   }
   WARN(type_name<T>() << ": rays through degenerate triangles hit by a fast method: " << fast_hits);
+}
+
+TEMPLATE_TEST_CASE("triangle: has_zero_area decides zero area exactly", "[special]", float, double) {
+  using T = TestType;
+  const T inf = std::numeric_limits<T>::infinity();
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  for (const Triangle<T>& tri : zero_area_triangles<T>()) {
+    CHECK(raykit::has_zero_area(tri));
+    CHECK(raykit::has_zero_area(Triangle<T>{tri.c, tri.a, tri.b}));
+  }
+  CHECK_FALSE(raykit::has_zero_area(Triangle<T>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  // Off the line by one ulp: a real, if thin, triangle.
+  CHECK_FALSE(raykit::has_zero_area(Triangle<T>{{0, 0, 0}, {1, 1, 1}, {2, 2, next_up(T(2))}}));
+  // The fast test's products underflow to zero here; the exact decision sees the area.
+  const Triangle<T> minute{{0, 0, 0}, {tiny, 0, 0}, {0, tiny, 0}};
+  CHECK_FALSE(raykit::detail::is_hittable(minute));
+  CHECK_FALSE(raykit::has_zero_area(minute));
+  CHECK(raykit::has_zero_area(Triangle<T>{{0, 0, 0}, {1, 0, 0}, {0, inf, 0}}));
+  CHECK(raykit::has_zero_area(Triangle<T>{{nan, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
 }
 
 TEMPLATE_TEST_CASE("triangle: exact at extreme scales", "[special]", float, double) {

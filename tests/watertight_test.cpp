@@ -43,6 +43,7 @@
 #include "raykit/raykit.hpp"
 #include "support/hexfloat.hpp"
 #include "support/off_reader.hpp"
+#include "support/test_data.hpp"
 #include "support/oracle_suite.hpp"
 
 using raykit::Ray;
@@ -481,14 +482,6 @@ void run_mesh(const SourceMesh& source, bool sphere_like) {
   CHECK(failures == 0);
 }
 
-std::string test_data_directory() {
-  if (const char* configured = std::getenv("RAYKIT_TEST_DATA"); configured != nullptr && *configured != '\0') {
-    return std::string(configured) + "/cgal-demo";
-  }
-  const char* home = std::getenv("HOME");
-  return std::string(home != nullptr ? home : "/tmp") + "/.cache/raykit-test-data/cgal-demo";
-}
-
 }  // namespace
 
 TEMPLATE_TEST_CASE("watertight: icosphere", "[watertight]", float, double) {
@@ -500,7 +493,7 @@ TEMPLATE_TEST_CASE("watertight: UV sphere with perturbed radii", "[watertight]",
 }
 
 TEMPLATE_TEST_CASE("watertight: real meshes from libcgal-demo", "[watertight][mesh]", float, double) {
-  const std::string directory = test_data_directory();
+  const std::string directory = raykit_test::test_data_directory("cgal-demo");
   for (const char* name : {"eight.off", "anchor.off"}) {
     const std::string path = directory + "/" + name;
     std::ifstream probe(path);

@@ -1,20 +1,36 @@
 #!/usr/bin/env bash
-# Fetches the benchmarks' real mesh, the 69,666-triangle Stanford bunny that Debian's
-# glmark2-data ships (/usr/share/glmark2/models/bunny.obj; package licence GPL-3+, the scan
-# itself from the Stanford 3D Scanning Repository), into
+# Fetches the real mesh of the benchmarks and of the [mesh] tests, the 69,666-triangle Stanford
+# bunny that Debian's glmark2-data ships (/usr/share/glmark2/models/bunny.obj; package licence
+# GPL-3+, the scan itself from the Stanford 3D Scanning Repository), into
+#
 #   ${RAYKIT_TEST_DATA:-$HOME/.cache/raykit-test-data}/glmark2/bunny.obj
-# Idempotent; not needed by the tests. Exit status 2 when it cannot be fetched.
+#
+# Idempotent. ctest runs it as the fixture "mesh.fetch_bench_data" before tests/mesh_test.cpp.
+# Exit status and requirements: tools/fetch-common.sh (0 with a loud message when the bunny
+# cannot be fetched: the [mesh] test skips it with a warning; RAYKIT_TEST_DATA_REQUIRED=1 makes
+# that an error, 2).
 set -euo pipefail
-cache=${RAYKIT_TEST_DATA:-${HOME:-/tmp}/.cache/raykit-test-data}
-target=$cache/glmark2
-if [ -s "$target/bunny.obj" ]; then echo "fetch-bench-data: cached in $target"; exit 0; fi
-if ! apt-cache show glmark2-data >/dev/null 2>&1 && [ "$(id -u)" -eq 0 ]; then apt-get update -qq; fi
+fetch_name=fetch-bench-data
+fetch_skip="the benchmarks cannot run and the [mesh] tests will skip the bunny"
+. "$(dirname "$0")/fetch-common.sh"
+
+target=$fetch_cache/glmark2
+package=glmark2-data
+if [ -s "$target/bunny.obj" ] && [ -s "$target/PROVENANCE" ]; then
+  echo "fetch-bench-data: cached in $target"
+  exit 0
+fi
+
+fetch_package "$package"
+source=$fetch_work/package/usr/share/glmark2/models/bunny.obj
+[ -s "$source" ] || fetch_unavailable "$package $fetch_version has no models/bunny.obj"
 mkdir -p "$target"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-(cd "$work" && apt-get download -qq glmark2-data >/dev/null 2>&1) || {
-  echo "fetch-bench-data: apt-get download glmark2-data failed" >&2; exit 2; }
-dpkg-deb -x "$work"/glmark2-data_*.deb "$work/package"
-cp "$work/package/usr/share/glmark2/models/bunny.obj" "$target/bunny.obj"
-echo "Source: Debian package $(dpkg-deb -f "$work"/glmark2-data_*.deb Package) $(dpkg-deb -f "$work"/glmark2-data_*.deb Version), /usr/share/glmark2/models/bunny.obj; licence GPL-3+ (package), Stanford 3D Scanning Repository (scan)" > "$target/PROVENANCE"
-echo "fetch-bench-data: bunny.obj cached in $target"
+cp "$source" "$target/bunny.obj"
+{
+  echo "Source: Debian package $package $fetch_version ($(basename "$fetch_deb")), fetched $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo "Path in the package: /usr/share/glmark2/models/bunny.obj"
+  echo "Licence: GPL-3+ (the package); the scan: Stanford 3D Scanning Repository"
+  echo "sha256:"
+  (cd "$target" && sha256sum bunny.obj)
+} >"$target/PROVENANCE"
+echo "fetch-bench-data: bunny.obj from $package $fetch_version cached in $target"

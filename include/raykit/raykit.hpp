@@ -14,3 +14,4 @@
 #include "raykit/sphere.hpp"
 #include "raykit/triangle.hpp"
 #include "raykit/polygon.hpp"
+#include "raykit/triangle_mesh.hpp"

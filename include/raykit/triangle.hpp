@@ -78,6 +78,21 @@ struct TriangleHit {
 // the facing from the sign of its own determinant, which has the sign of -dot(dir, normal).
 enum class Cull { none, back, front };
 
+// Zero area, decided exactly: (b - a) x (c - a) is exactly the zero vector (coincident or
+// collinear vertices), or a vertex is not finite. The exact methods never hit such a triangle;
+// the fast methods' degeneracy test is in floating point (above) and can differ from this one
+// only where the normal's components round to zero or away from it. lib/mesh counts these.
+template <class T>
+[[nodiscard]] bool has_zero_area(const Triangle<T>& tri) noexcept {
+  if (!is_finite(tri.a) || !is_finite(tri.b) || !is_finite(tri.c)) return true;
+  const Vec3<double> a = convert<double>(tri.a), b = convert<double>(tri.b),
+                     c = convert<double>(tri.c);
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (exact_arithmetic::normal_component_sign(a, b, c, axis) != 0) return false;
+  }
+  return true;
+}
+
 namespace detail {
 
 // The type the watertight test falls back to when an edge function is exactly zero. float ->

@@ -11,20 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "raykit/triangle_mesh.hpp"
 #include "raykit/vec.hpp"
 
 namespace raykit {
 
-// An indexed triangle mesh. Triangles index positions; a vertex shared by several triangles is
-// stored once, so neighbours see bit-identical coordinates (what watertight tests need).
-// normals and uvs are per vertex: empty, or exactly positions.size() entries.
-template <class T>
-struct TriangleMesh {
-  std::vector<Vec3<T>> positions;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<Vec3<T>> normals;
-  std::vector<std::array<T, 2>> uvs;
-};
+// TriangleMesh<T> (include/raykit/triangle_mesh.hpp): positions, triangles indexing them, and
+// optional per-vertex normals and uvs.
 
 // Every loading failure: missing or unreadable file, unknown format, parse failure, NaN/Inf
 // vertex, index out of range, zero faces. what() is "<path>: <problem>".
@@ -45,6 +38,13 @@ struct MeshReport {
   std::size_t faces = 0;                  // as read (before triangulation)
   std::size_t polygons_triangulated = 0;  // faces with more than three vertices
   std::size_t degenerate_triangles = 0;   // zero area, decided exactly; kept in the mesh
+  // Polygons raykit's ear clipping could not split (self-intersecting or self-touching, zero
+  // Newell normal, or no ear left under rounding): each became the fan from its first vertex.
+  std::size_t nonsimple_polygons = 0;
+  // Data the file holds that the mesh does not keep, in words: normals or uvs given for some
+  // vertices only, corners of one vertex naming different normals or uvs (the last is kept),
+  // and what OpenMesh's reader logged (e.g. a missing material file).
+  std::vector<std::string> warnings;
 };
 
 template <class T>
@@ -53,6 +53,13 @@ struct LoadedMesh {
   MeshReport report;
 };
 
+// Loads a mesh file; the format is the extension's (case-insensitive). Polygons are split by
+// raykit::triangulate (polygon.hpp), the triangles `triangulated` tests; triangles index the
+// file's own vertex array, so shared vertices stay shared and bit-identical (none are
+// duplicated, none welded). Positions are the file's numbers correctly rounded to T: text
+// formats are read with strtod's rounding (double) and rounded once more for float.
+// Thread-safe: OpenMesh's readers and log streams are process-global, so the OpenMesh part of
+// concurrent loads is serialised by a mutex (other OpenMesh use in the process is not).
 // T is float or double (explicitly instantiated in lib/mesh). Throws MeshError.
 template <class T>
 [[nodiscard]] LoadedMesh<T> load_mesh_with_report(const std::string& path);
@@ -61,5 +68,11 @@ template <class T>
 [[nodiscard]] TriangleMesh<T> load_mesh(const std::string& path) {
   return load_mesh_with_report<T>(path).mesh;
 }
+
+// The triangles of zero area, decided exactly (raykit::has_zero_area): what
+// MeshReport::degenerate_triangles counts, for meshes built or changed after loading.
+// T is float or double. Throws std::out_of_range for a vertex index beyond positions.
+template <class T>
+[[nodiscard]] std::size_t count_degenerate_triangles(const TriangleMesh<T>& mesh);
 
 }  // namespace raykit

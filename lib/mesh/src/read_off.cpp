@@ -1,0 +1,97 @@
+// OFF (Object File Format), ASCII: the header [ST][C][N]OFF, the line "vertices faces edges",
+// one line per vertex (x y z, then the normal, colour and texture coordinates the header
+// announces), one line per face (n i_1 .. i_n, then an optional colour). '#' starts a comment.
+// Not read: binary OFF, and the homogeneous (4OFF) and n-dimensional (nOFF) variants.
+#include <string>
+
+#include "mesh_file.hpp"
+
+namespace raykit::mesh_file {
+
+namespace {
+
+// The header keyword: the letters OpenMesh's OFF reader knows, in its order, then "OFF".
+bool is_off_keyword(std::string_view keyword, std::string& unsupported) {
+  for (const std::string_view prefix : {"ST", "C", "N", "4", "n"}) {
+    if (keyword.substr(0, prefix.size()) == prefix) {
+      if (prefix == "4" || prefix == "n") unsupported = std::string(prefix) + "OFF";
+      keyword.remove_prefix(prefix.size());
+    }
+  }
+  return keyword == "OFF";
+}
+
+std::size_t count_of(const std::string& path, const std::string& where, std::string_view token,
+                     const char* what) {
+  const std::optional<std::int64_t> count = parse_integer(token);
+  if (!count || *count < 0) {
+    fail(path, where + ": the " + what + " count \"" + std::string(token) + "\" is not a count");
+  }
+  return static_cast<std::size_t>(*count);
+}
+
+}  // namespace
+
+MeshRecords read_off(const std::string& path, std::string_view text) {
+  MeshRecords records;
+  TextLines lines(text);
+  std::string_view line;
+  const auto where = [&] { return "line " + std::to_string(lines.line_number()); };
+  if (!lines.next(line)) fail(path, "empty file (no OFF header)");
+  std::vector<std::string_view> tokens = tokens_of(line);
+  std::string unsupported;
+  if (!is_off_keyword(tokens[0], unsupported)) {
+    fail(path, where() + ": \"" + std::string(tokens[0]) +
+                   "\" is not an OFF header (OFF, COFF, NOFF, STOFF, ...)");
+  }
+  if (!unsupported.empty()) fail(path, unsupported + " (homogeneous or n-dimensional) is not supported");
+  if (tokens.size() > 1 && tokens[1] == "BINARY") fail(path, "binary OFF is not supported");
+  tokens.erase(tokens.begin());
+  if (tokens.empty()) {  // the counts usually have their own line
+    if (!lines.next(line)) fail(path, "the file ends before the vertex and face counts");
+    tokens = tokens_of(line);
+  }
+  if (tokens.size() != 3) {
+    fail(path, where() + ": expected the counts \"vertices faces edges\", found " +
+                   std::to_string(tokens.size()) + " numbers");
+  }
+  const std::size_t vertex_count = count_of(path, where(), tokens[0], "vertex");
+  const std::size_t face_count = count_of(path, where(), tokens[1], "face");
+  static_cast<void>(count_of(path, where(), tokens[2], "edge"));
+
+  for (std::size_t i = 0; i < vertex_count; ++i) {
+    if (!lines.next(line)) {
+      fail(path, "the file ends after " + std::to_string(i) + " of " +
+                     std::to_string(vertex_count) + " vertices");
+    }
+    tokens = tokens_of(line);
+    if (tokens.size() < 3) fail(path, where() + ": a vertex needs three coordinates");
+    records.positions.push_back(parse_position(path, where(), tokens[0], tokens[1], tokens[2]));
+    records.vertex_lines.push_back(lines.line_number());
+  }
+  for (std::size_t f = 0; f < face_count; ++f) {
+    if (!lines.next(line)) {
+      fail(path, "the file ends after " + std::to_string(f) + " of " +
+                     std::to_string(face_count) + " faces");
+    }
+    tokens = tokens_of(line);
+    const std::size_t corners = count_of(path, where(), tokens[0], "face's vertex");
+    if (corners < 3) fail(path, where() + ": a face needs at least three vertices");
+    if (tokens.size() < corners + 1) {
+      fail(path, where() + ": the face lists " + std::to_string(corners) + " vertices but gives " +
+                     std::to_string(tokens.size() - 1));
+    }
+    for (std::size_t k = 1; k <= corners; ++k) {
+      const std::optional<std::int64_t> index = parse_integer(tokens[k]);
+      if (!index || *index < 0) {
+        fail(path, where() + ": \"" + std::string(tokens[k]) + "\" is not a vertex index");
+      }
+      records.corners.push_back(*index);
+    }
+    records.end_face();
+    records.face_lines.push_back(lines.line_number());
+  }
+  return records;
+}
+
+}  // namespace raykit::mesh_file
