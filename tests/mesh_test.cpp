@@ -583,8 +583,11 @@ TEST_CASE("mesh: paths that are no mesh file", "[special]") {
   for (const char* extension : {"obj", "off", "ply", "stl", "om"}) {
     CHECK(load_problem(scratch().write(std::string("empty.") + extension, "")) == "empty file");
   }
-  // Extensions in any case.
+  // Extensions in any case; a byte order mark before a comment.
   CHECK(load_problem(scratch().write("upper.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")) == "(loaded)");
+  CHECK(load_problem(scratch().write("bom.off", "\xEF\xBB\xBF# c\nOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")) ==
+        "OpenMesh's OFF reader does not take the header (it must be the first line)");
+  CHECK(load_problem(scratch().write("bom.obj", "\xEF\xBB\xBF# c\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")) == "(loaded)");
 }
 
 TEST_CASE("mesh: malformed text files", "[special]") {
@@ -613,6 +616,8 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       {"garbage.obj", std::string("\x01\x7f\xfe garbage \x00\xff", 15), "no faces"},
       // Beyond float: a valid double, but OpenMesh's reader (float) skips the vertex.
       {"float_range.obj", "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "parses numbers as float"},
+      // A byte order mark hides the first line's keyword from OpenMesh (not from raykit).
+      {"bom.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "reads 2 vertices, the file has 3"},
       {"header.off", "OFX\n", "\"OFX\" is not an OFF header"},
       {"binary.off", "OFF BINARY\n", "binary OFF is not supported"},
       {"homogeneous.off", "4OFF\n", "4OFF (homogeneous or n-dimensional) is not supported"},

@@ -1,23 +1,23 @@
 // load_mesh: which reader reads a file, what is checked, and how faces become triangles.
 //
-// Who reads what:
-//   OBJ, OFF, PLY  raykit's readers (read_obj.cpp, read_off.cpp, read_ply.cpp) read positions and
-//                  faces, and OpenMesh's reader reads the file as well for the per-vertex normals
-//                  and uvs. OpenMesh 9's text readers parse numbers as float and skip or misread
-//                  what they cannot parse (an OBJ vertex line with a bad or out-of-float-range
-//                  number is dropped, shifting every later index; an OFF comment line among the
-//                  vertices shifts them), so raykit parses the numbers itself (strtod's
-//                  rounding: a double mesh holds the file's numbers to double precision) and
-//                  requires OpenMesh's vertices to be the same ones (same count, each
-//                  coordinate equal after rounding to float, within one float ulp since strtof
-//                  rounds the decimal directly): OpenMesh's attributes then belong to raykit's
-//                  vertices. A file the two read differently is a MeshError.
+// Who reads what (the README's "Meshes" section has the same in prose):
+//   OBJ, OFF, PLY  raykit's strict readers (read_obj.cpp, read_off.cpp, read_ply.cpp) give the
+//                  positions and faces; OpenMesh's reader reads the file too and gives the
+//                  per-vertex normals and uvs. OpenMesh 9's text readers parse numbers as float
+//                  and skip or misread what they cannot parse (an OBJ vertex line with a bad or
+//                  beyond-float number is dropped, shifting every later index; an OFF comment
+//                  line shifts all that follows, so OpenMesh gets the OFF text without comments)
+//                  and drop faces they cannot parse. raykit's readers round numbers as strtod,
+//                  and OpenMesh's vertices must be the same ones (same count, each coordinate
+//                  within one float ulp of raykit's rounded to float: strtof rounds the decimal
+//                  directly, which can differ by one), so that its attributes belong to raykit's
+//                  vertices; a file the two read differently is a MeshError.
 //   STL            raykit alone (read_stl.cpp says why).
-//   OM             OpenMesh alone (its own format; points, normals and uvs in the file's
-//                  precision, double for a double mesh), faces from its halfedges.
-// Precision: text formats and double data in double; binary STL, float PLY properties and
-// float OM meshes in float, exactly. A float mesh is the double one rounded
-// once to float (a coordinate beyond float's range is a MeshError).
+//   OM             OpenMesh alone (its own format), after om_structure.cpp has checked the
+//                  chunks; faces from its halfedges.
+// Precision: text numbers and double data in double; binary STL, PLY float properties and float
+// OM meshes in float, exactly. A float mesh is the double one rounded once to float (a
+// coordinate beyond float's range is a MeshError).
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -64,8 +64,9 @@ void require_same_vertices(const std::string& path, const std::string& format,
   if (openmesh.positions.size() != file.positions.size()) {
     fail(path, reader + " reads " + std::to_string(openmesh.positions.size()) +
                    " vertices, the file has " + std::to_string(file.positions.size()) +
-                   " (it parses numbers as float and skips a vertex it cannot parse, such as "
-                   "one beyond float's range); raykit loads a file only when both read it alike");
+                   " (it parses numbers as float and skips a vertex line it cannot parse, such "
+                   "as one beyond float's range or behind a byte order mark); raykit loads a "
+                   "file only when both read it alike");
   }
   for (std::size_t i = 0; i < file.positions.size(); ++i) {
     const Vec3<double>& exact = file.positions[i];
@@ -92,16 +93,20 @@ FileData read_file_data(const std::string& path, const std::string& format) {
     mesh_file::OpenMeshRead read = mesh_file::read_with_openmesh(path, format, &bytes);
     return {std::move(read.records), std::move(read.attributes)};
   }
+  // A UTF-8 byte order mark is no part of the first line (else that line's keyword, "v" or
+  // "OFF", would go unrecognised; OpenMesh's readers, which see it, then disagree loudly).
+  std::string_view text = bytes;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   FileData data;
   mesh_file::OpenMeshRead openmesh;
   if (format == "off") {
-    data.records = mesh_file::read_off(path, bytes);
+    data.records = mesh_file::read_off(path, text);
     // OpenMesh's OFF reader misreads comment lines (it reads no vertex after one), so it reads
     // the file's lines with the comments taken out.
-    const std::string without_comments = mesh_file::content_lines(bytes);
+    const std::string without_comments = mesh_file::content_lines(text);
     openmesh = mesh_file::read_with_openmesh(path, format, &without_comments);
   } else {
-    data.records = format == "obj" ? mesh_file::read_obj(path, bytes) : mesh_file::read_ply(path, bytes);
+    data.records = format == "obj" ? mesh_file::read_obj(path, text) : mesh_file::read_ply(path, bytes);
     openmesh = mesh_file::read_with_openmesh(path, format);
   }
   require_same_vertices(path, format, data.records, openmesh.records);

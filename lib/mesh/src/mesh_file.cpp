@@ -33,6 +33,8 @@ std::uintmax_t check_file(const std::string& path) {
     fail(path, "is a directory, not a mesh file");
   }
   if (error) fail(path, "cannot be read: " + error.message());
+  // Not a FIFO or a device, which a read could wait on forever.
+  if (status.type() != std::filesystem::file_type::regular) fail(path, "is not a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, error);
   if (error) fail(path, "cannot be read: " + error.message());
   if (size == 0) fail(path, "empty file");

@@ -45,8 +45,8 @@ struct VertexAttributes {
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem);
 
-// The file's size; MeshError for a missing path, a directory, an empty file, or one whose
-// status cannot be read.
+// The file's size; MeshError for a missing path, a directory or other non-regular file, an
+// empty file, or one whose status cannot be read.
 std::uintmax_t check_file(const std::string& path);
 // The whole file (after check_file). MeshError when it cannot be opened or read.
 [[nodiscard]] std::string read_file(const std::string& path);

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iostream>
 #include <mutex>
 #include <sstream>
 #include <utility>
@@ -36,6 +34,9 @@ using OpenMesh::Attributes::StatusInfo;
 
 // One per-vertex attribute as the reader assigns it: OBJ assigns a vertex's normal or uv once
 // per face corner that names one, so a vertex can be given different values (a uv seam).
+// Whether a file had normals or uvs is taken from these calls, not from the options the reader
+// hands back: the STL reader, for one, returns the VertexNormal and VertexTexCoord it was asked
+// for without filling either.
 template <class Value>
 struct AssignedPerVertex {
   std::vector<Value> values;

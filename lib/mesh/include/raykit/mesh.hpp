@@ -1,7 +1,8 @@
-// raykit — triangle meshes read from files (OBJ, OFF, PLY, STL, OM) through OpenMesh, validated.
+// raykit — triangle meshes read from files (OBJ, OFF, PLY, STL, OM), validated.
 //
-// OpenMesh types never appear here: the loader lives in lib/mesh (target raykit::mesh), which
-// links OpenMeshCore privately.
+// The loader lives in lib/mesh (target raykit::mesh): OpenMesh's readers, cross-checked by
+// raykit's own (lib/mesh/src/load_mesh.cpp says which reads what; the README's "Meshes" section
+// sums it up). OpenMesh types never appear here: raykit::mesh links OpenMeshCore privately.
 #pragma once
 
 #include <array>
@@ -19,8 +20,10 @@ namespace raykit {
 // TriangleMesh<T> (include/raykit/triangle_mesh.hpp): positions, triangles indexing them, and
 // optional per-vertex normals and uvs.
 
-// Every loading failure: missing or unreadable file, unknown format, parse failure, NaN/Inf
-// vertex, index out of range, zero faces. what() is "<path>: <problem>".
+// Every loading failure: missing or unreadable file, unknown format, parse failure or
+// truncation, NaN/Inf vertex, index out of range, a face of fewer than three vertices, zero
+// faces, a file OpenMesh's reader reads differently from raykit's. what() is
+// "<path>: <problem>".
 class MeshError : public std::runtime_error {
  public:
   MeshError(std::string path, std::string problem);
@@ -36,7 +39,7 @@ struct MeshReport {
   std::string format;                     // "obj", "off", "ply", "stl", "om"
   std::size_t vertices = 0;               // as read
   std::size_t faces = 0;                  // as read (before triangulation)
-  std::size_t polygons_triangulated = 0;  // faces with more than three vertices
+  std::size_t polygons_triangulated = 0;  // faces with more than three (distinct) corners
   std::size_t degenerate_triangles = 0;   // zero area, decided exactly; kept in the mesh
   // Polygons raykit's ear clipping could not split (self-intersecting or self-touching, zero
   // Newell normal, or no ear left under rounding): each became the fan from its first vertex.
@@ -56,8 +59,9 @@ struct LoadedMesh {
 // Loads a mesh file; the format is the extension's (case-insensitive). Polygons are split by
 // raykit::triangulate (polygon.hpp), the triangles `triangulated` tests; triangles index the
 // file's own vertex array, so shared vertices stay shared and bit-identical (none are
-// duplicated, none welded). Positions are the file's numbers correctly rounded to T: text
-// formats are read with strtod's rounding (double) and rounded once more for float.
+// duplicated, none welded; STL's per-facet corners are merged by exact value). Positions are
+// the file's numbers rounded to double as strtod rounds them (binary data exactly), and for
+// T = float that double rounded to float (which can differ from strtof's rounding by an ulp).
 // Thread-safe: OpenMesh's readers and log streams are process-global, so the OpenMesh part of
 // concurrent loads is serialised by a mutex (other OpenMesh use in the process is not).
 // T is float or double (explicitly instantiated in lib/mesh). Throws MeshError.
