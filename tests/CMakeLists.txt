@@ -67,3 +67,11 @@ add_test(NAME watertight.fetch_test_data
 set_tests_properties(watertight.fetch_test_data PROPERTIES FIXTURES_SETUP raykit_test_data)
 catch_discover_tests(watertight_test TEST_PREFIX "watertight_test: "
   PROPERTIES FIXTURES_REQUIRED raykit_test_data)
+
+# The Embree-accelerated scene (lib/scene) against brute force over the same raykit routines;
+# its Embree error handling (lib/scene/src/embree_device.hpp) is tested directly, with Embree.
+if(TARGET raykit::scene)
+  find_package(embree 3.13 REQUIRED CONFIG)  # imported targets are per directory
+  target_link_libraries(scene_test PRIVATE raykit::scene embree)
+  target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
+endif()

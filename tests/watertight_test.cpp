@@ -14,10 +14,9 @@
 // along a generic ray from the point whose every hit is a proper crossing of a triangle's
 // interior. Reported (a table, not asserted): moller_trumbore's leaks and parity errors.
 //
-// Exactness: the mesh vertices are snapped to a grid of 2^-14 (float) or 2^-36 (double) times
-// the mesh's power-of-two size, origins lie on that grid, and edge points use s with 6 (float)
-// or 12 (double) bits, so every target and every direction target - origin is exact in T
-// (verified with GMP rationals for each ray). Snapping keeps the connectivity, hence closedness.
+// Exactness: the meshes, origins and targets of tests/support/closed_meshes.hpp are built so
+// that every target and every direction target - origin is exact in T (verified here with GMP
+// rationals for each ray).
 //
 // Knobs: RAYKIT_WATERTIGHT_RAYS (rays per mesh and precision, default 100000),
 // RAYKIT_ORACLE_SEED (default 20240611), RAYKIT_TEST_DATA (the cache of the real meshes).
@@ -41,7 +40,9 @@
 
 #include "raykit/oracle.hpp"
 #include "raykit/raykit.hpp"
+#include "support/closed_meshes.hpp"
 #include "support/hexfloat.hpp"
+#include "support/mesh_origins.hpp"
 #include "support/off_reader.hpp"
 #include "support/oracle_suite.hpp"
 
@@ -49,22 +50,17 @@ using raykit::Ray;
 using raykit::Triangle;
 using raykit::Vec3;
 using raykit_test::hex;
+using raykit_test::Origin;
+using raykit_test::SourceMesh;
+using raykit_test::TestMesh;
+using raykit_test::candidates;
+using raykit_test::icosphere;
+using raykit_test::origins;
+using raykit_test::perturbed_uv_sphere;
+using raykit_test::snapped;
 using raykit_test::Random;
 
 namespace {
-
-template <class T>
-struct Snap;
-template <>
-struct Snap<float> {
-  static constexpr int grid_bits = 14;
-  static constexpr int lerp_bits = 6;
-};
-template <>
-struct Snap<double> {
-  static constexpr int grid_bits = 36;
-  static constexpr int lerp_bits = 12;
-};
 
 std::size_t rays_per_mesh() {
   static const std::size_t rays =
@@ -72,256 +68,11 @@ std::size_t rays_per_mesh() {
   return rays;
 }
 
-struct SourceMesh {
-  std::string name;
-  std::vector<Vec3<double>> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-};
-
-// ---- generated meshes -----------------------------------------------------------------------
-
-SourceMesh icosphere(int subdivisions) {
-  const double g = (1 + std::sqrt(5.0)) / 2;
-  SourceMesh mesh{"icosphere (" + std::to_string(subdivisions) + " subdivisions)", {}, {}};
-  mesh.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (int level = 0; level < subdivisions; ++level) {
-    std::vector<std::array<std::uint32_t, 3>> finer;
-    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>> midpoints;
-    const auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
-      const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-      for (const auto& [k, index] : midpoints) {
-        if (k == key) return index;
-      }
-      const Vec3<double> m = (mesh.vertices[i] + mesh.vertices[j]) * 0.5;
-      mesh.vertices.push_back(m);
-      const auto index = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
-      midpoints.push_back({key, index});
-      return index;
-    };
-    for (const auto& t : mesh.triangles) {
-      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-      finer.push_back({t[0], ab, ca});
-      finer.push_back({t[1], bc, ab});
-      finer.push_back({t[2], ca, bc});
-      finer.push_back({ab, bc, ca});
-    }
-    mesh.triangles = finer;
-  }
-  for (Vec3<double>& v : mesh.vertices) v = raykit::normalize(v);
-  return mesh;
-}
-
-// pbrt-v3's watertight test: a sphere whose vertex radii are perturbed at random. Rings of
-// constant latitude between two poles, fans at the poles.
-SourceMesh perturbed_uv_sphere(int rings, int segments, std::uint64_t seed) {
-  SourceMesh mesh{"UV sphere, perturbed radii (" + std::to_string(rings) + "x" + std::to_string(segments) + ")",
-                  {},
-                  {}};
-  Random random(seed);
-  const double pi = 3.14159265358979323846;
-  const auto radius = [&] { return random.uniform(0.7, 1.0); };
-  mesh.vertices.push_back({0, 0, radius()});
-  for (int i = 1; i < rings; ++i) {
-    const double theta = pi * i / rings;
-    for (int j = 0; j < segments; ++j) {
-      const double phi = 2 * pi * j / segments;
-      const double r = radius();
-      mesh.vertices.push_back({r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi),
-                               r * std::cos(theta)});
-    }
-  }
-  mesh.vertices.push_back({0, 0, -radius()});
-  const auto ring_vertex = [&](int i, int j) {
-    return static_cast<std::uint32_t>(1 + (i - 1) * segments + (j % segments));
-  };
-  const auto south = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
-  for (int j = 0; j < segments; ++j) {
-    mesh.triangles.push_back({0, ring_vertex(1, j), ring_vertex(1, j + 1)});
-    mesh.triangles.push_back({south, ring_vertex(rings - 1, j + 1), ring_vertex(rings - 1, j)});
-  }
-  for (int i = 1; i + 1 < rings; ++i) {
-    for (int j = 0; j < segments; ++j) {
-      mesh.triangles.push_back({ring_vertex(i, j), ring_vertex(i + 1, j), ring_vertex(i + 1, j + 1)});
-      mesh.triangles.push_back({ring_vertex(i, j), ring_vertex(i + 1, j + 1), ring_vertex(i, j + 1)});
-    }
-  }
-  return mesh;
-}
-
-// ---- the mesh in T, snapped ------------------------------------------------------------------
-
-struct Box {
-  Vec3<double> lo, hi;
-};
-
-template <class T>
-struct TestMesh {
-  std::string name;
-  std::vector<Vec3<T>> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<Box> boxes;  // per triangle, padded
-  Box bounds;
-  int exponent = 0;  // every |coordinate| < 2^exponent
-  double step = 0;   // the grid: 2^(exponent - grid_bits)
-
-  Triangle<T> triangle(std::size_t i) const {
-    return {vertices[triangles[i][0]], vertices[triangles[i][1]], vertices[triangles[i][2]]};
-  }
-};
-
 mpq_class exact(double x) { return mpq_class(x); }
 bool zero_area(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c) {
   const mpq_class ux = exact(b.x) - exact(a.x), uy = exact(b.y) - exact(a.y), uz = exact(b.z) - exact(a.z);
   const mpq_class vx = exact(c.x) - exact(a.x), vy = exact(c.y) - exact(a.y), vz = exact(c.z) - exact(a.z);
   return uy * vz - uz * vy == 0 && uz * vx - ux * vz == 0 && ux * vy - uy * vx == 0;
-}
-
-template <class T>
-TestMesh<T> snapped(const SourceMesh& source) {
-  TestMesh<T> mesh;
-  mesh.name = source.name;
-  mesh.triangles = source.triangles;
-  double largest = 0;
-  for (const Vec3<double>& v : source.vertices) {
-    largest = std::max({largest, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  }
-  // room for origins 10% outside the bounding box
-  mesh.exponent = static_cast<int>(std::ceil(std::log2(largest * 1.5)));
-  mesh.step = std::ldexp(1.0, mesh.exponent - Snap<T>::grid_bits);
-  for (const Vec3<double>& v : source.vertices) {
-    mesh.vertices.push_back({static_cast<T>(std::round(v.x / mesh.step) * mesh.step),
-                             static_cast<T>(std::round(v.y / mesh.step) * mesh.step),
-                             static_cast<T>(std::round(v.z / mesh.step) * mesh.step)});
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  mesh.bounds = {{inf, inf, inf}, {-inf, -inf, -inf}};
-  const double pad = std::ldexp(1.0, mesh.exponent - 12);
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    Box box{{inf, inf, inf}, {-inf, -inf, -inf}};
-    for (const std::uint32_t k : mesh.triangles[i]) {
-      const Vec3<double> p = raykit::convert<double>(mesh.vertices[k]);
-      box.lo = {std::min(box.lo.x, p.x), std::min(box.lo.y, p.y), std::min(box.lo.z, p.z)};
-      box.hi = {std::max(box.hi.x, p.x), std::max(box.hi.y, p.y), std::max(box.hi.z, p.z)};
-    }
-    mesh.bounds.lo = {std::min(mesh.bounds.lo.x, box.lo.x), std::min(mesh.bounds.lo.y, box.lo.y),
-                      std::min(mesh.bounds.lo.z, box.lo.z)};
-    mesh.bounds.hi = {std::max(mesh.bounds.hi.x, box.hi.x), std::max(mesh.bounds.hi.y, box.hi.y),
-                      std::max(mesh.bounds.hi.z, box.hi.z)};
-    box.lo = box.lo - Vec3<double>{pad, pad, pad};
-    box.hi = box.hi + Vec3<double>{pad, pad, pad};
-    mesh.boxes.push_back(box);
-  }
-  return mesh;
-}
-
-// The ray [0, inf) can meet the box (padded far beyond the rounding of this test).
-bool may_meet(const Vec3<double>& o, const Vec3<double>& d, const Box& box) {
-  double near = 0, far = std::numeric_limits<double>::infinity();
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    const double lo = box.lo[axis], hi = box.hi[axis], origin = o[axis], direction = d[axis];
-    if (direction == 0) {
-      if (origin < lo || origin > hi) return false;
-      continue;
-    }
-    double t0 = (lo - origin) / direction, t1 = (hi - origin) / direction;
-    if (t0 > t1) std::swap(t0, t1);
-    near = std::max(near, t0);
-    far = std::min(far, t1);
-    if (near > far) return false;
-  }
-  return true;
-}
-
-template <class T>
-std::vector<std::size_t> candidates(const TestMesh<T>& mesh, const Ray<T>& ray, bool filter = true) {
-  std::vector<std::size_t> result;
-  const Vec3<double> o = raykit::convert<double>(ray.origin), d = raykit::convert<double>(ray.dir);
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    if (!filter || may_meet(o, d, mesh.boxes[i])) result.push_back(i);
-  }
-  return result;
-}
-
-// Inside (1) or outside (0) by the oracle, or -1 when the point lies on the surface or no
-// generic direction was found.
-template <class T>
-int oracle_parity(const TestMesh<T>& mesh, const Vec3<T>& point, Random& random) {
-  for (int attempt = 0; attempt < 20; ++attempt) {
-    Vec3<T> dir{static_cast<T>(random.uniform(-1, 1)), static_cast<T>(random.uniform(-1, 1)),
-                static_cast<T>(random.uniform(-1, 1))};
-    if (raykit::is_zero(dir)) continue;
-    Ray<T> ray;
-    ray.origin = point;
-    ray.dir = dir;
-    int hits = 0;
-    bool generic = true;
-    for (const std::size_t i : candidates(mesh, ray)) {
-      const auto answer = raykit::oracle::intersect(ray, mesh.triangle(i));
-      if (!answer.hit) continue;
-      if (answer.t_at_bound) return -1;  // the point is on the surface
-      if (answer.relation != raykit::oracle::Relation::interior) {
-        generic = false;
-        break;
-      }
-      ++hits;
-    }
-    if (generic) return hits % 2;
-  }
-  return -1;
-}
-
-template <class T>
-Vec3<T> grid_point(const TestMesh<T>& mesh, const Vec3<double>& p) {
-  return {static_cast<T>(std::round(p.x / mesh.step) * mesh.step), static_cast<T>(std::round(p.y / mesh.step) * mesh.step),
-          static_cast<T>(std::round(p.z / mesh.step) * mesh.step)};
-}
-
-struct Origin {
-  Vec3<double> point;  // exactly a T value
-  bool inside;
-};
-
-// Origins: for the generated spheres (star-shaped about 0, radii >= 0.7) interior points near
-// the centre and exterior points beyond the bounding ball; for real meshes random points of the
-// enlarged bounding box. Every one classified by the oracle.
-template <class T>
-std::vector<Origin> origins(const TestMesh<T>& mesh, bool sphere_like, std::size_t inside_wanted,
-                            std::size_t outside_wanted, std::uint64_t stream) {
-  std::vector<Origin> result;
-  std::size_t inside = 0, outside = 0;
-  const Vec3<double> center = (mesh.bounds.lo + mesh.bounds.hi) * 0.5;
-  const Vec3<double> half = (mesh.bounds.hi - mesh.bounds.lo) * 0.55;
-  for (std::uint64_t attempt = 0; attempt < 200000 && (inside < inside_wanted || outside < outside_wanted);
-       ++attempt) {
-    Random random(raykit_test::oracle_seed(), stream, attempt);
-    Vec3<double> p;
-    if (sphere_like) {
-      const bool want_inside = inside < inside_wanted && (outside >= outside_wanted || random.chance(0.6));
-      const double r = want_inside ? random.uniform(0, 0.3) : random.uniform(1.3, 2.5);
-      Vec3<double> u{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)};
-      const double length = std::sqrt(raykit::dot(u, u));
-      if (length < 1e-3 || length > 1) continue;
-      p = u * (r / length);
-    } else {
-      p = {center.x + half.x * random.uniform(-1, 1), center.y + half.y * random.uniform(-1, 1),
-           center.z + half.z * random.uniform(-1, 1)};
-    }
-    const Vec3<T> point = grid_point(mesh, p);
-    const int parity = oracle_parity(mesh, point, random);
-    if (parity < 0) continue;
-    if (parity == 1 && inside < inside_wanted) {
-      result.push_back({raykit::convert<double>(point), true});
-      ++inside;
-    } else if (parity == 0 && outside < outside_wanted) {
-      result.push_back({raykit::convert<double>(point), false});
-      ++outside;
-    }
-  }
-  return result;
 }
 
 struct Counts {
@@ -357,34 +108,15 @@ void run_mesh(const SourceMesh& source, bool sphere_like) {
     const Origin& start = starts[index / rays_per_origin];
     Random random(raykit_test::oracle_seed(), stream + 1, index);
     // the target: a point exactly on an edge, a vertex, or a point inside a triangle
-    const std::size_t which = static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(mesh.triangles.size()) - 1));
-    const Triangle<T> t = mesh.triangle(which);
-    const std::array<Vec3<T>, 3> corner{t.a, t.b, t.c};
-    const int e = static_cast<int>(random.integer(0, 2));
-    const Vec3<T>& p = corner[e];
-    const Vec3<T>& q = corner[(e + 1) % 3];
-    const Vec3<T>& r = corner[(e + 2) % 3];
-    const int m = Snap<T>::lerp_bits;
-    Vec3<T> target;
-    const double u = random.unit();
-    mpq_class s_exact = 0, w_exact = 0;
-    if (u < 0.45) {
-      const T s = static_cast<T>(std::ldexp(double(random.integer(1, (std::int64_t(1) << m) - 1)), -m));
-      target = p + s * (q - p);
-      s_exact = exact(s);
-      ++edge_targets;
-    } else if (u < 0.85) {
-      target = p;
-      ++vertex_targets;
-    } else {
-      const std::int64_t half = std::int64_t(1) << (m / 2);
-      const std::int64_t k1 = random.integer(1, half - 2), k2 = random.integer(1, half - 1 - k1);
-      const T s = static_cast<T>(std::ldexp(double(k1), -(m / 2))), w = static_cast<T>(std::ldexp(double(k2), -(m / 2)));
-      target = p + s * (q - p) + w * (r - p);
-      s_exact = exact(s);
-      w_exact = exact(w);
-      ++interior_targets;
-    }
+    const raykit_test::SurfaceTarget<T> aimed = raykit_test::aim_at_surface(mesh, random);
+    const Vec3<T>& p = aimed.p;
+    const Vec3<T>& q = aimed.q;
+    const Vec3<T>& r = aimed.r;
+    const Vec3<T>& target = aimed.point;
+    const mpq_class s_exact = exact(aimed.s), w_exact = exact(aimed.w);
+    edge_targets += aimed.kind == raykit_test::TargetKind::edge;
+    vertex_targets += aimed.kind == raykit_test::TargetKind::vertex;
+    interior_targets += aimed.kind == raykit_test::TargetKind::interior;
     Ray<T> ray;
     ray.origin = raykit::convert<T>(start.point);
     ray.dir = target - ray.origin;

@@ -1,6 +1,13 @@
 # Benchmarks (Google Benchmark): never run by ctest, never fail a build on timing.
 # -O3 -march=native on these binaries only (never on an exported target); raykit's
 # -ffp-contract=off still applies, so native FMA never changes a result.
+# The scene benchmark needs no Google Benchmark: plain timing of raykit::Scene on the bunny.
+if(TARGET raykit::scene)
+  add_executable(raykit-scene-bench scene_bench.cpp)
+  target_link_libraries(raykit-scene-bench PRIVATE raykit::scene raykit_warnings)
+  target_compile_options(raykit-scene-bench PRIVATE -O2)
+endif()
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "raykit: Google Benchmark not found, tools/bench skipped")

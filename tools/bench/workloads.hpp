@@ -38,17 +38,26 @@ inline std::string bunny_path() {
   return root + "/glmark2/bunny.obj";
 }
 
-template <class T>
-std::vector<RayTrianglePair<T>> make_pairs(const ObjMesh& mesh, Workload workload,
-                                           std::size_t count, std::uint64_t seed = 1) {
+// The mesh's bounding box: its centre and the length of its diagonal.
+struct MeshFrame {
+  raykit::Vec3<double> centre;
+  double size;
+};
+inline MeshFrame frame_of(const ObjMesh& mesh) {
   using raykit::Vec3;
   Vec3<double> low = mesh.positions[0], high = mesh.positions[0];
   for (const auto& p : mesh.positions) {
     low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
     high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
   }
-  const Vec3<double> centre = 0.5 * (low + high);
-  const double size = raykit::length(high - low);
+  return {0.5 * (low + high), raykit::length(high - low)};
+}
+
+template <class T>
+std::vector<RayTrianglePair<T>> make_pairs(const ObjMesh& mesh, Workload workload,
+                                           std::size_t count, std::uint64_t seed = 1) {
+  using raykit::Vec3;
+  const auto [centre, size] = frame_of(mesh);
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> barycentric(-0.25, 1.0);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);

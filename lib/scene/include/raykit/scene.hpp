@@ -3,6 +3,62 @@
 //
 // Embree types never appear here: the scene lives in lib/scene (target raykit::scene), which
 // links embree and TBB privately.
+//
+// How a query works. Every bounded primitive is an Embree user geometry (a mesh: one Embree
+// primitive per triangle, after measuring clusters of 1 to 16 triangles, lib/scene/src/
+// clusters.hpp); Embree's float BVH only proposes candidates, and the callbacks decide each one
+// with the raykit routine of the kernel on the caller's own ray (double for Scene<double>), never
+// on Embree's float copy. Planes are unbounded: every query tests them outside Embree.
+//
+// What is guaranteed (lib/scene/src/embree_space.hpp has the proof). Primitive boxes are padded
+// by 2^-20 (E + M) in Embree's float space (the scene's box translated to its centre and scaled
+// by a power of two: E its largest extent, M its largest coordinate, both about 1), and the
+// float ray Embree traverses provably stays within an eighth of that of the caller's ray inside
+// the scene. Hence:
+//   - exact, exact_half_open: intersect, occluded and all_hits give exactly what a loop over
+//     every primitive with the same routine gives (the same t to the bit, the same tie winner),
+//     for every valid ray, far-away origins and huge or tiny scenes included;
+//   - moller_trumbore, watertight: the same, except that a hit whose point o + t d lies farther
+//     than 2^-22 of the scene's largest extent from its primitive's bounding box may be missed.
+//     Such hits are the fast methods' rounding, which grows with the origin's distance (in
+//     tests/scene_test.cpp only rays from 1e3 to 1e7 scene sizes away in float and 1e6 to 1e14
+//     in double had any, none of the nearer ones) and a brute-force loop would report them;
+//     every reported hit is one the routine returns, and all_hits keeps the brute force's order.
+// A ray whose float copy cannot be built (an overflow, for coordinates near double's range) is
+// answered by testing every primitive: slower, the same answers.
+//
+// Choices made here (DESIGN.md is silent on them):
+//   - Ties: equal t goes to the smaller (geometry, primitive), in every query, whatever order
+//     Embree visits the primitives in.
+//   - all_hits: each primitive's hits in [tmin, tmax]; a sphere crossed twice gives both roots
+//     (the first hit and, when it enters the ball, the entering hit of the reversed ray
+//     o + t' (-d), t' in [-tmax, -tmin], i.e. the exit, decided by the same routine); a tangent
+//     ray gives its one touching point, and two roots that round to the same t are reported
+//     once. Repeats (a primitive Embree visits twice) are removed.
+//   - exact_half_open has methods for triangles only: spheres, planes and polygons use exact
+//     with it (closed), so its parity guarantee is for closed triangle meshes.
+//   - embree_native: Embree's own triangle geometry (RTC_GEOMETRY_TYPE_TRIANGLE) on the mesh's
+//     vertices rounded to float in Embree's space, so its resolution is float's relative to the
+//     whole scene's extent (a far-apart scene coarsens every mesh); t = Embree's t mapped back
+//     to the caller's parameter, b0 = 1 - u - v, b1 = u, b2 = v from Embree's u, v. Spheres,
+//     planes and polygons are decided by raykit's fast routines. For a ray answered by testing
+//     every primitive (see above) its triangles are decided by raykit's watertight.
+//   - add() rejects, with std::invalid_argument naming the problem: a mesh with an index out of
+//     range, normals or uvs that are neither empty nor one per position, or a NaN or infinite
+//     position, normal or uv; a sphere with a non-finite centre or a radius that is not finite
+//     and > 0 (or whose box overflows); a plane with a non-finite coefficient or a zero normal;
+//     a polygon with fewer than 3 vertices or a non-finite vertex. Nothing is added then.
+//     Degenerate triangles and polygons and empty meshes are accepted; they are never hit.
+//   - Queries before the first commit(), or after an add() without a new commit(), throw
+//     std::logic_error; so does any use of a moved-from scene (kernel() then returns exact).
+//     Invalid rays (ray.hpp) miss in every query. Embree's errors throw std::runtime_error with
+//     Embree's error code and message. Each Scene owns one Embree device.
+//   - Threads: after commit(), the query functions are const and may run concurrently; add()
+//     and commit() must not run concurrently with anything else on the same scene.
+//   - Normals: a triangle's geometric normal is (b - a) x (c - a) normalised in long double; a
+//     sphere's is the hit point minus the centre, normalised; a plane's its normal normalised; a
+//     polygon's its Newell normal normalised (computed at add). A normal that rounds to zero
+//     (a triangle too thin for long double, a sphere hit at its centre) is -dir normalised.
 #pragma once
 
 #include <cstddef>
@@ -24,13 +80,25 @@ namespace raykit {
 // mesh is rounded to float for it). Spheres, planes and polygons: exact and exact_half_open use
 // the exact methods, the other kernels the default fast ones (sphere stable, plane naive,
 // polygon projected).
+//
+// The enumerators share their names with the method tags (raykit::exact, ...) on purpose. They
+// are scoped (Kernel::exact), so nothing is shadowed, but GCC's -Wshadow warns about scoped
+// enumerators named like a namespace-scope variable (GCC bug 55776); the pragma silences that
+// one false positive here only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+#endif
 enum class Kernel { moller_trumbore, watertight, exact, exact_half_open, embree_native };
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 enum class PrimitiveKind : std::uint8_t { triangle, sphere, plane, polygon };
 
 template <class T>
 struct SceneHit {
-  T t;
+  T t;                      // the routine's t, bit for bit (embree_native: Embree's, mapped)
   std::uint32_t geometry;   // what add() returned
   std::uint32_t primitive;  // the triangle's index in its mesh; 0 for the other kinds
   T b0, b1, b2;             // barycentrics for a triangle; 1, 0, 0 otherwise
@@ -38,7 +106,7 @@ struct SceneHit {
   // winding, a sphere's outward normal, a plane's normal, a polygon's Newell normal.
   Vec3<T> geometric_normal;
   // The mesh's vertex normals interpolated with the barycentrics and normalised (the seed's
-  // Phong normal) when the mesh has normals, else the geometric normal.
+  // Phong normal) when the mesh has normals (and they do not cancel), else the geometric normal.
   Vec3<T> shading_normal;
   PrimitiveKind kind;
 };
@@ -69,6 +137,7 @@ class Scene {
   void commit();                                     // builds the Embree BVH
 
   [[nodiscard]] Kernel kernel() const noexcept;
+  // The kind of an added geometry; std::out_of_range for an id add() never returned.
   [[nodiscard]] PrimitiveKind kind(std::uint32_t geometry) const;
 
   // Closest hit in [tmin, tmax]; equal t: the smaller (geometry, primitive).
@@ -79,7 +148,9 @@ class Scene {
   // exact_half_open each crossing of a closed surface is reported exactly once.
   [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const;
 
-  // Batches: the same answers as the single-ray calls, in ray order, on all cores (TBB).
+  // Batches: the same answers as the single-ray calls, in ray order, on all cores (TBB
+  // parallel_for; each answer depends on its ray only, so the result is deterministic).
+  // std::invalid_argument for rays == nullptr with count > 0.
   [[nodiscard]] std::vector<std::optional<SceneHit<T>>> intersect(RayBatch<T> rays) const;
   [[nodiscard]] std::vector<std::uint8_t> occluded(RayBatch<T> rays) const;  // 1 = occluded
   [[nodiscard]] std::vector<std::vector<SceneHit<T>>> all_hits(RayBatch<T> rays) const;

@@ -1,0 +1,56 @@
+// raykit::scene internals — Morton order of triangle centroids (see clusters.hpp).
+#include "clusters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace raykit::scene_detail {
+
+namespace {
+
+// The 10 low bits of v spread to every third bit (bit i -> bit 3i).
+[[nodiscard]] std::uint32_t spread_bits(std::uint32_t v) noexcept {
+  v &= 0x3ffu;
+  v = (v | (v << 16)) & 0x030000ffu;
+  v = (v | (v << 8)) & 0x0300f00fu;
+  v = (v | (v << 4)) & 0x030c30c3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
+
+// x in [lo, lo + extent] quantised to 0 .. 1023 (a zero extent maps everything to 0).
+[[nodiscard]] std::uint32_t quantise(double x, double lo, double extent) noexcept {
+  if (!(extent > 0)) return 0;
+  const double cell = std::floor((x - lo) / extent * 1024.0);
+  if (!(cell > 0)) return 0;  // also NaN (an overflowed difference)
+  return cell >= 1023 ? 1023u : static_cast<std::uint32_t>(cell);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> morton_order(const std::vector<Vec3<double>>& centroids) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  Vec3<double> lo{infinity, infinity, infinity}, hi{-infinity, -infinity, -infinity};
+  for (const Vec3<double>& p : centroids) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  // halves first, so that a box spanning most of double's range does not overflow
+  const Vec3<double> extent = (hi * 0.5 - lo * 0.5) * 2.0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed(centroids.size());
+  for (std::size_t i = 0; i < centroids.size(); ++i) {
+    const Vec3<double>& p = centroids[i];
+    const std::uint32_t code = (spread_bits(quantise(p.x, lo.x, extent.x)) << 2) |
+                               (spread_bits(quantise(p.y, lo.y, extent.y)) << 1) |
+                               spread_bits(quantise(p.z, lo.z, extent.z));
+    keyed[i] = {code, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(keyed.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+}  // namespace raykit::scene_detail

@@ -1,0 +1,709 @@
+// raykit::Scene<T> — Embree finds the candidates, raykit's routines decide (raykit/scene.hpp).
+//
+// Every bounded primitive is an Embree USER geometry: a mesh is one geometry whose primitives
+// are clusters of triangles (clusters.hpp), a sphere or a polygon is a geometry with one
+// primitive; with embree_native a mesh is Embree's own triangle geometry instead. Planes are
+// unbounded and are tested outside Embree in every query. Embree geometry ids are the ids add()
+// returns (rtcAttachGeometryByID), so planes leave gaps.
+//
+// A query passes the caller's ray to the callbacks in a QueryContext, which extends
+// RTCIntersectContext (Embree hands the very pointer given to rtcIntersect1 / rtcOccluded1 to
+// every callback). The callbacks decide on that ray, never on Embree's float copy, and keep the
+// answer in the context: the closest candidate by (t, geometry, primitive), any hit, or every
+// hit. Embree's tfar only steers the traversal: after an accepted hit it becomes an upper bound
+// (rounded up, with margins: EmbreeRay::far_parameter, search_bound) of the parameters at which
+// any primitive could still produce a hit at a t <= the best t, so ties are still visited and
+// resolved by the smaller (geometry, primitive). embree_space.hpp proves that the float ray
+// visits every primitive the caller's ray can hit.
+#include "raykit/scene.hpp"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <variant>
+
+#include "clusters.hpp"
+#include "embree_device.hpp"
+#include "embree_space.hpp"
+#include "kernel_methods.hpp"
+#include "unit_vector.hpp"
+
+namespace raykit {
+
+namespace scene_detail {
+
+namespace {
+
+template <class T>
+struct MeshGeometry {
+  TriangleMesh<T> mesh;
+  std::vector<std::uint32_t> order;  // cluster k holds order[k C .. (k + 1) C), C = triangles_per_cluster
+  std::vector<Box> cluster_boxes;    // world boxes, exact (vertex coordinates widened)
+};
+
+template <class T>
+struct PolygonGeometry {
+  std::vector<Vec3<T>> vertices;
+  Box box;
+  std::optional<Vec3<T>> normal;  // unit Newell normal (nullopt: it rounds to zero)
+};
+
+template <class T>
+struct Geometry {
+  std::uint32_t id = 0;
+  std::variant<MeshGeometry<T>, Sphere<T>, Plane<T>, PolygonGeometry<T>> shape;
+  std::vector<RTCBounds> embree_bounds;  // per Embree primitive, in Embree space (commit)
+
+  [[nodiscard]] PrimitiveKind kind() const noexcept {
+    return static_cast<PrimitiveKind>(shape.index());  // the variant lists the kinds in order
+  }
+};
+static_assert(static_cast<int>(PrimitiveKind::triangle) == 0 && static_cast<int>(PrimitiveKind::sphere) == 1 &&
+              static_cast<int>(PrimitiveKind::plane) == 2 && static_cast<int>(PrimitiveKind::polygon) == 3);
+
+// A hit before its normals are computed.
+template <class T>
+struct Candidate {
+  T t;
+  std::uint32_t geometry, primitive;
+  T b0, b1, b2;
+};
+
+// The order of the header: by t, then (geometry, primitive).
+template <class T>
+[[nodiscard]] bool precedes(const Candidate<T>& a, const Candidate<T>& b) noexcept {
+  return std::tie(a.t, a.geometry, a.primitive) < std::tie(b.t, b.geometry, b.primitive);
+}
+
+enum class Mode { closest, any, all };
+
+// The upper bound of the caller's parameters still worth visiting after a best hit at t. A
+// competitor that returns t' <= t either has its point o + t' d within pad / 2 of its primitive
+// (then s(t') <= s(t) suffices, embree_space.hpp) or, for the exact methods, has its exact
+// parameter within 2.5 ulp of t': 2^-19 (float) and 2^-48 (double) relative are at least 8 ulp.
+template <class T>
+[[nodiscard]] double search_bound(T t) noexcept {
+  constexpr double slack = std::is_same_v<T, float> ? 0x1p-19 : 0x1p-48;
+  const double wide = t;
+  return std::nextafter(wide + std::abs(wide) * slack, std::numeric_limits<double>::infinity());
+}
+
+template <class T>
+struct QueryContext : RTCIntersectContext {
+  QueryContext(const Ray<T>& ray_, Kernel kernel_, Mode mode_) noexcept
+      : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_) {
+    rtcInitIntersectContext(this);
+  }
+
+  // Records a hit; true when it changed the answer (a new best, the first hit, any hit for
+  // all_hits).
+  bool offer(const Candidate<T>& candidate) noexcept {
+    switch (mode) {
+      case Mode::closest:
+        if (best && !precedes(candidate, *best)) return false;
+        best = candidate;
+        return true;
+      case Mode::any:
+        found = true;
+        return true;
+      case Mode::all:
+        try {
+          hits.push_back(candidate);
+        } catch (const std::bad_alloc&) {
+          out_of_memory = true;  // rethrown after the query: never through Embree's C frames
+        }
+        return true;
+    }
+    return false;
+  }
+  [[nodiscard]] bool done() const noexcept { return mode == Mode::any && found; }
+
+  const Ray<T>& ray;
+  Kernel kernel;
+  Mode mode;
+  EmbreeRay embree;
+  std::optional<Candidate<T>> best;
+  bool found = false;
+  std::vector<Candidate<T>> hits;
+  bool out_of_memory = false;
+};
+
+template <class T>
+[[nodiscard]] Triangle<T> triangle_of(const TriangleMesh<T>& mesh, std::uint32_t index) noexcept {
+  const std::array<std::uint32_t, 3>& corners = mesh.triangles[index];
+  return {mesh.positions[corners[0]], mesh.positions[corners[1]], mesh.positions[corners[2]]};
+}
+
+// Decides Embree primitive `primitive` of a bounded geometry on the caller's ray; true when the
+// context's answer changed.
+template <class T>
+bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T>& context) noexcept {
+  const Ray<T>& ray = context.ray;
+  bool changed = false;
+  const auto offer = [&](T t, std::uint32_t index, T b0, T b1, T b2) {
+    changed = context.offer(Candidate<T>{t, geometry.id, index, b0, b1, b2}) || changed;
+  };
+  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
+    const std::size_t begin = std::size_t{primitive} * triangles_per_cluster;
+    const std::size_t end = std::min(begin + triangles_per_cluster, mesh->order.size());
+    for (std::size_t slot = begin; slot < end && !context.done(); ++slot) {
+      const std::uint32_t index = mesh->order[slot];
+      const auto hit = triangle_hit(context.kernel, ray, triangle_of(mesh->mesh, index));
+      if (hit) offer(hit->t, index, hit->b0, hit->b1, hit->b2);
+    }
+  } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
+    if (context.mode == Mode::all) {
+      for (const std::optional<T>& t : sphere_crossings(context.kernel, ray, *sphere)) {
+        if (t) offer(*t, 0, 1, 0, 0);
+      }
+    } else if (const auto hit = sphere_hit(context.kernel, ray, *sphere)) {
+      offer(hit->t, 0, 1, 0, 0);
+    }
+  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
+    const PolygonView<T> view{polygon->vertices.data(), polygon->vertices.size()};
+    if (const auto t = polygon_hit(context.kernel, ray, view)) offer(*t, 0, 1, 0, 0);
+  } else if (const auto* plane = std::get_if<Plane<T>>(&geometry.shape)) {
+    if (const auto t = plane_hit(context.kernel, ray, *plane)) offer(*t, 0, 1, 0, 0);
+  }
+  return changed;
+}
+
+// ---- Embree callbacks (C function pointers; they never throw) --------------------------------
+
+template <class T>
+void bounds_callback(const RTCBoundsFunctionArguments* args) {
+  const auto* geometry = static_cast<const Geometry<T>*>(args->geometryUserPtr);
+  *args->bounds_o = geometry->embree_bounds[args->primID];
+}
+
+// After a changed answer: shrink Embree's tfar (closest), or stop the traversal (any).
+template <class T>
+void steer(QueryContext<T>& context, float& tfar) noexcept {
+  if (context.mode == Mode::closest && context.best) {
+    tfar = std::min(tfar, context.embree.far_parameter(search_bound(context.best->t)));
+  } else if (context.done()) {
+    tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
+  }
+}
+
+template <class T>
+void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  auto& context = *static_cast<QueryContext<T>*>(args->context);
+  const auto& geometry = *static_cast<const Geometry<T>*>(args->geometryUserPtr);
+  if (!decide(geometry, args->primID, context)) return;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  steer(context, RTCRayN_tfar(ray, args->N, 0));
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  RTCHitN_geomID(hit, args->N, 0) = args->geomID;
+  RTCHitN_primID(hit, args->N, 0) = args->primID;
+}
+
+template <class T>
+void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  auto& context = *static_cast<QueryContext<T>*>(args->context);
+  const auto& geometry = *static_cast<const Geometry<T>*>(args->geometryUserPtr);
+  if (decide(geometry, args->primID, context)) steer(context, RTCRayN_tfar(args->ray, args->N, 0));
+}
+
+// Embree's own triangle hits (embree_native), for every query: Embree has set the ray's tfar to
+// the hit's parameter. The hit joins the context's answer like any other; all_hits rejects it
+// so that the traversal goes on to the next one, the other queries accept it (Embree then
+// shrinks tfar, or stops an occlusion query).
+template <class T>
+void native_filter(const RTCFilterFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  auto& context = *static_cast<QueryContext<T>*>(args->context);
+  const auto& geometry = *static_cast<const Geometry<T>*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  const T t = static_cast<T>(context.embree.caller_parameter(RTCRayN_tfar(args->ray, n, 0)));
+  if (!in_range(context.ray, t)) {
+    args->valid[0] = 0;
+    return;
+  }
+  const T u = RTCHitN_u(args->hit, n, 0), v = RTCHitN_v(args->hit, n, 0);
+  context.offer(Candidate<T>{positive_zero(t), geometry.id, RTCHitN_primID(args->hit, n, 0),
+                             positive_zero(T(1) - u - v), u, v});
+  if (context.mode == Mode::all) args->valid[0] = 0;
+}
+
+// ---- hits ------------------------------------------------------------------------------------
+
+// The direction facing back along the ray: the normal of last resort for a hit whose own normal
+// rounds to zero (a triangle too thin for long double, a sphere hit computed at its centre).
+template <class T>
+[[nodiscard]] Vec3<T> facing_ray(const Ray<T>& ray) noexcept {
+  return unit_vector<T>(-convert<long double>(ray.dir)).value_or(Vec3<T>{0, 0, 1});
+}
+
+template <class T>
+[[nodiscard]] SceneHit<T> make_hit(const Geometry<T>& geometry, const Candidate<T>& candidate,
+                                   const Ray<T>& ray) noexcept {
+  using Wide = long double;
+  SceneHit<T> hit{candidate.t, candidate.geometry, candidate.primitive, candidate.b0, candidate.b1,
+                  candidate.b2, {}, {}, geometry.kind()};
+  const Vec3<T> fallback = facing_ray(ray);
+  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
+    const Triangle<T> tri = triangle_of(mesh->mesh, candidate.primitive);
+    const Vec3<Wide> a = convert<Wide>(tri.a);
+    hit.geometric_normal =
+        unit_vector<T>(cross(convert<Wide>(tri.b) - a, convert<Wide>(tri.c) - a)).value_or(fallback);
+    hit.shading_normal = hit.geometric_normal;
+    if (!mesh->mesh.normals.empty()) {
+      const std::array<std::uint32_t, 3>& corners = mesh->mesh.triangles[candidate.primitive];
+      const auto weighted = [&](int corner, T weight) {
+        return static_cast<Wide>(weight) * convert<Wide>(mesh->mesh.normals[corners[corner]]);
+      };
+      const Vec3<Wide> interpolated = weighted(0, candidate.b0) + weighted(1, candidate.b1) + weighted(2, candidate.b2);
+      hit.shading_normal = unit_vector<T>(interpolated).value_or(hit.geometric_normal);
+    }
+    return hit;
+  }
+  if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
+    const Vec3<Wide> point = convert<Wide>(ray.origin) + static_cast<Wide>(candidate.t) * convert<Wide>(ray.dir);
+    hit.geometric_normal = unit_vector<T>(point - convert<Wide>(sphere->center)).value_or(fallback);
+  } else if (const auto* plane = std::get_if<Plane<T>>(&geometry.shape)) {
+    hit.geometric_normal = unit_vector<T>(plane->normal).value_or(fallback);
+  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
+    hit.geometric_normal = polygon->normal.value_or(fallback);
+  }
+  hit.shading_normal = hit.geometric_normal;
+  return hit;
+}
+
+// ---- validation --------------------------------------------------------------------------------
+
+[[noreturn]] void reject(const std::string& what, const std::string& problem) {
+  throw std::invalid_argument("raykit::Scene::add(" + what + "): " + problem);
+}
+
+template <class T>
+void require_finite(const Vec3<T>& v, const std::string& what, const std::string& name) {
+  if (!is_finite(v)) reject(what, name + " has a NaN or infinite coordinate");
+}
+
+template <class T>
+void validate(const TriangleMesh<T>& mesh) {
+  const std::string what = "mesh";
+  const std::size_t count = mesh.positions.size();
+  for (std::size_t i = 0; i < count; ++i) require_finite(mesh.positions[i], what, "position " + std::to_string(i));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (const std::uint32_t index : mesh.triangles[i]) {
+      if (index >= count) {
+        reject(what, "triangle " + std::to_string(i) + " uses vertex " + std::to_string(index) + " but the mesh has " +
+                         std::to_string(count) + " positions");
+      }
+    }
+  }
+  if (!mesh.normals.empty() && mesh.normals.size() != count) {
+    reject(what, std::to_string(mesh.normals.size()) + " normals for " + std::to_string(count) +
+                     " positions (per vertex: empty or one each)");
+  }
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i) require_finite(mesh.normals[i], what, "normal " + std::to_string(i));
+  if (!mesh.uvs.empty() && mesh.uvs.size() != count) {
+    reject(what, std::to_string(mesh.uvs.size()) + " uvs for " + std::to_string(count) +
+                     " positions (per vertex: empty or one each)");
+  }
+  for (std::size_t i = 0; i < mesh.uvs.size(); ++i) {
+    if (!std::isfinite(mesh.uvs[i][0]) || !std::isfinite(mesh.uvs[i][1])) {
+      reject(what, "uv " + std::to_string(i) + " is NaN or infinite");
+    }
+  }
+}
+
+template <class T>
+[[nodiscard]] Box world_box(const Geometry<T>& geometry) noexcept {
+  Box box = empty_box();
+  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
+    for (const Box& cluster : mesh->cluster_boxes) extend(box, cluster);
+  } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    const Vec3<double> c = convert<double>(sphere->center);
+    const double r = sphere->radius;
+    // c +- r rounded outward (exact for most floats; one step covers the rounding otherwise)
+    box = {{std::nextafter(c.x - r, -infinity), std::nextafter(c.y - r, -infinity), std::nextafter(c.z - r, -infinity)},
+           {std::nextafter(c.x + r, infinity), std::nextafter(c.y + r, infinity), std::nextafter(c.z + r, infinity)}};
+  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
+    box = polygon->box;
+  }
+  return box;
+}
+
+}  // namespace
+
+}  // namespace scene_detail
+
+// ---- Scene<T>::Impl ----------------------------------------------------------------------------
+
+template <class T>
+struct Scene<T>::Impl {
+  using Geometry = scene_detail::Geometry<T>;
+  using Context = scene_detail::QueryContext<T>;
+
+  explicit Impl(Kernel kernel_) : kernel(kernel_) {}
+
+  Kernel kernel;
+  scene_detail::EmbreeDevice device;
+  std::vector<std::unique_ptr<Geometry>> geometries;  // index = id; stable addresses for Embree
+  std::vector<std::uint32_t> planes;
+  scene_detail::EmbreeScene embree_scene;
+  scene_detail::EmbreeSpace space;
+  bool committed = false;
+
+  std::uint32_t add(decltype(Geometry::shape) shape) {
+    if (geometries.size() >= std::numeric_limits<std::uint32_t>::max()) {
+      throw std::length_error("raykit::Scene::add: too many geometries");
+    }
+    auto geometry = std::make_unique<Geometry>();
+    geometry->id = static_cast<std::uint32_t>(geometries.size());
+    geometry->shape = std::move(shape);
+    if (geometry->kind() == PrimitiveKind::plane) planes.push_back(geometry->id);
+    geometries.push_back(std::move(geometry));
+    committed = false;
+    return geometries.back()->id;
+  }
+
+  void require_committed() const {
+    if (!committed) {
+      throw std::logic_error("raykit::Scene: query before commit() (every add() needs a commit() before the next query)");
+    }
+  }
+
+  [[nodiscard]] bool native(const Geometry& geometry) const noexcept {
+    return kernel == Kernel::embree_native && geometry.kind() == PrimitiveKind::triangle;
+  }
+
+  void attach(RTCScene scene, Geometry& geometry) {
+    const RTCDevice handle = device.get();
+    const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry.shape);
+    if (mesh != nullptr && mesh->mesh.triangles.empty()) return;  // nothing to hit
+    if (native(geometry)) {
+      const scene_detail::EmbreeGeometry embree(rtcNewGeometry(handle, RTC_GEOMETRY_TYPE_TRIANGLE));
+      device.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_TRIANGLE)");
+      const TriangleMesh<T>& triangles = mesh->mesh;
+      auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+          embree.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), triangles.positions.size()));
+      auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+          embree.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles.triangles.size()));
+      device.check("rtcSetNewGeometryBuffer");
+      for (std::size_t i = 0; i < triangles.positions.size(); ++i) {
+        const Vec3<float> p = space.point(convert<double>(triangles.positions[i]));
+        vertices[3 * i] = p.x;
+        vertices[3 * i + 1] = p.y;
+        vertices[3 * i + 2] = p.z;
+      }
+      for (std::size_t i = 0; i < triangles.triangles.size(); ++i) {
+        for (std::size_t k = 0; k < 3; ++k) indices[3 * i + k] = triangles.triangles[i][k];
+      }
+      rtcSetGeometryIntersectFilterFunction(embree.get(), &scene_detail::native_filter<T>);
+      rtcSetGeometryOccludedFilterFunction(embree.get(), &scene_detail::native_filter<T>);
+      finish(scene, embree.get(), geometry);
+      return;
+    }
+    geometry.embree_bounds.clear();
+    if (mesh != nullptr) {
+      for (const scene_detail::Box& box : mesh->cluster_boxes) geometry.embree_bounds.push_back(space.bounds(box));
+    } else {
+      geometry.embree_bounds.push_back(space.bounds(scene_detail::world_box(geometry)));
+    }
+    const scene_detail::EmbreeGeometry embree(rtcNewGeometry(handle, RTC_GEOMETRY_TYPE_USER));
+    device.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_USER)");
+    rtcSetGeometryUserPrimitiveCount(embree.get(), static_cast<unsigned>(geometry.embree_bounds.size()));
+    rtcSetGeometryBoundsFunction(embree.get(), &scene_detail::bounds_callback<T>, nullptr);
+    rtcSetGeometryIntersectFunction(embree.get(), &scene_detail::intersect_callback<T>);
+    rtcSetGeometryOccludedFunction(embree.get(), &scene_detail::occluded_callback<T>);
+    finish(scene, embree.get(), geometry);
+  }
+
+  void finish(RTCScene scene, RTCGeometry embree, Geometry& geometry) {
+    rtcSetGeometryUserData(embree, &geometry);
+    rtcCommitGeometry(embree);
+    device.check("rtcCommitGeometry");
+    rtcAttachGeometryByID(scene, embree, geometry.id);
+    device.check("rtcAttachGeometryByID");
+  }
+
+  void commit() {
+    committed = false;
+    embree_scene.reset();
+    scene_detail::Box box = scene_detail::empty_box();
+    for (const auto& geometry : geometries) extend(box, scene_detail::world_box(*geometry));
+    if (!scene_detail::is_empty(box)) {
+      space = scene_detail::EmbreeSpace(box);
+      embree_scene.reset(rtcNewScene(device.get()));
+      device.check("rtcNewScene");
+      const RTCScene scene = embree_scene.get();
+      rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+      for (const auto& geometry : geometries) {
+        if (geometry->kind() != PrimitiveKind::plane) attach(scene, *geometry);
+      }
+      rtcCommitScene(scene);
+      device.check("rtcCommitScene");
+    }
+    committed = true;
+  }
+
+  // Fills the context's answer for a valid ray.
+  void trace(Context& context) const {
+    for (const std::uint32_t id : planes) {
+      scene_detail::decide(*geometries[id], 0, context);
+      if (context.done()) return;
+    }
+    if (embree_scene.get() == nullptr) return;
+    const Ray<T>& ray = context.ray;
+    context.embree = space.ray(Ray<double>{convert<double>(ray.origin), convert<double>(ray.dir), ray.tmin, ray.tmax});
+    switch (context.embree.status) {
+      case scene_detail::EmbreeRay::Status::miss:
+        return;
+      case scene_detail::EmbreeRay::Status::brute_force:
+        brute_force(context);
+        break;
+      case scene_detail::EmbreeRay::Status::traced:
+        traverse(context);
+        break;
+    }
+    if (context.out_of_memory) throw std::bad_alloc();
+  }
+
+  void traverse(Context& context) const {
+    const scene_detail::EmbreeRay& embree = context.embree;
+    RTCRayHit query{};
+    RTCRay& ray = query.ray;
+    ray.org_x = embree.origin.x;
+    ray.org_y = embree.origin.y;
+    ray.org_z = embree.origin.z;
+    ray.dir_x = embree.dir.x;
+    ray.dir_y = embree.dir.y;
+    ray.dir_z = embree.dir.z;
+    ray.tnear = 0;
+    ray.tfar = embree.tfar;
+    if (context.best) ray.tfar = std::min(ray.tfar, embree.far_parameter(scene_detail::search_bound(context.best->t)));
+    ray.mask = ~0u;
+    ray.time = 0;
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    if (context.mode == scene_detail::Mode::any) {
+      rtcOccluded1(embree_scene.get(), &context, &ray);
+    } else {
+      rtcIntersect1(embree_scene.get(), &context, &query);
+    }
+  }
+
+  // Every bounded primitive, for a ray Embree cannot be given (embree_space.hpp).
+  void brute_force(Context& context) const {
+    for (const auto& geometry : geometries) {
+      if (geometry->kind() == PrimitiveKind::plane) continue;
+      const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape);
+      const std::size_t count = mesh != nullptr ? scene_detail::cluster_count(mesh->order.size()) : 1;
+      for (std::size_t primitive = 0; primitive < count && !context.done(); ++primitive) {
+        scene_detail::decide(*geometry, static_cast<std::uint32_t>(primitive), context);
+      }
+    }
+  }
+
+  [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray) const {
+    if (!is_valid(ray)) return std::nullopt;
+    Context context(ray, kernel, scene_detail::Mode::closest);
+    trace(context);
+    if (!context.best) return std::nullopt;
+    return scene_detail::make_hit(*geometries[context.best->geometry], *context.best, ray);
+  }
+
+  [[nodiscard]] bool occluded(const Ray<T>& ray) const {
+    if (!is_valid(ray)) return false;
+    Context context(ray, kernel, scene_detail::Mode::any);
+    trace(context);
+    return context.found;
+  }
+
+  [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const {
+    std::vector<SceneHit<T>> result;
+    if (!is_valid(ray)) return result;
+    Context context(ray, kernel, scene_detail::Mode::all);
+    trace(context);
+    std::vector<scene_detail::Candidate<T>>& hits = context.hits;
+    std::sort(hits.begin(), hits.end(), scene_detail::precedes<T>);
+    // Embree may visit a primitive twice (a reference split across leaves): drop repeats.
+    const auto same = [](const auto& a, const auto& b) {
+      return a.t == b.t && a.geometry == b.geometry && a.primitive == b.primitive;
+    };
+    hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
+    result.reserve(hits.size());
+    for (const auto& hit : hits) result.push_back(scene_detail::make_hit(*geometries[hit.geometry], hit, ray));
+    return result;
+  }
+};
+
+// ---- Scene<T> ----------------------------------------------------------------------------------
+
+namespace {
+
+template <class Impl>
+Impl& require(const std::unique_ptr<Impl>& impl) {
+  if (!impl) throw std::logic_error("raykit::Scene: use of a moved-from scene");
+  return *impl;
+}
+
+// One result per ray, computed on all cores; each ray's answer is its single-ray answer.
+template <class T, class Result, class Query>
+std::vector<Result> for_each_ray(RayBatch<T> rays, const Query& query) {
+  std::vector<Result> results(rays.count);
+  if (rays.count != 0 && rays.rays == nullptr) throw std::invalid_argument("raykit::Scene: RayBatch with rays == nullptr");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.count), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) results[i] = query(rays.rays[i]);
+  });
+  return results;
+}
+
+}  // namespace
+
+template <class T>
+Scene<T>::Scene(Kernel kernel) : impl_(std::make_unique<Impl>(kernel)) {}
+template <class T>
+Scene<T>::~Scene() = default;
+template <class T>
+Scene<T>::Scene(Scene&&) noexcept = default;
+template <class T>
+Scene<T>& Scene<T>::operator=(Scene&&) noexcept = default;
+
+template <class T>
+std::uint32_t Scene<T>::add(const TriangleMesh<T>& mesh) {
+  Impl& impl = require(impl_);
+  scene_detail::validate(mesh);
+  scene_detail::MeshGeometry<T> geometry{mesh, {}, {}};
+  std::vector<Vec3<double>> centroids;
+  centroids.reserve(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const Triangle<T> tri = scene_detail::triangle_of(mesh, static_cast<std::uint32_t>(i));
+    centroids.push_back((convert<double>(tri.a) + convert<double>(tri.b) + convert<double>(tri.c)) / 3.0);
+  }
+  geometry.order = scene_detail::morton_order(centroids);
+  for (std::size_t begin = 0; begin < geometry.order.size(); begin += scene_detail::triangles_per_cluster) {
+    scene_detail::Box box = scene_detail::empty_box();
+    const std::size_t end = std::min(begin + scene_detail::triangles_per_cluster, geometry.order.size());
+    for (std::size_t slot = begin; slot < end; ++slot) {
+      for (const std::uint32_t vertex : mesh.triangles[geometry.order[slot]]) {
+        scene_detail::extend(box, convert<double>(mesh.positions[vertex]));
+      }
+    }
+    geometry.cluster_boxes.push_back(box);
+  }
+  return impl.add(std::move(geometry));
+}
+
+template <class T>
+std::uint32_t Scene<T>::add(const Sphere<T>& sphere) {
+  Impl& impl = require(impl_);
+  scene_detail::require_finite(sphere.center, "sphere", "the centre");
+  if (!(std::isfinite(sphere.radius) && sphere.radius > 0)) {
+    scene_detail::reject("sphere", "the radius must be finite and > 0");
+  }
+  const scene_detail::Geometry<T> probe{0, sphere, {}};
+  const scene_detail::Box box = scene_detail::world_box(probe);
+  if (!is_finite(box.lo) || !is_finite(box.hi)) scene_detail::reject("sphere", "centre +- radius overflows");
+  return impl.add(sphere);
+}
+
+template <class T>
+std::uint32_t Scene<T>::add(const Plane<T>& plane) {
+  Impl& impl = require(impl_);
+  scene_detail::require_finite(plane.normal, "plane", "the normal");
+  if (!std::isfinite(plane.d)) scene_detail::reject("plane", "d is NaN or infinite");
+  if (is_zero(plane.normal)) scene_detail::reject("plane", "the normal is zero");
+  return impl.add(plane);
+}
+
+template <class T>
+std::uint32_t Scene<T>::add(std::vector<Vec3<T>> polygon) {
+  Impl& impl = require(impl_);
+  if (polygon.size() < 3) {
+    scene_detail::reject("polygon", std::to_string(polygon.size()) + " vertices (a polygon needs at least 3)");
+  }
+  scene_detail::PolygonGeometry<T> geometry{std::move(polygon), scene_detail::empty_box(), std::nullopt};
+  std::vector<Vec3<long double>> wide;
+  for (std::size_t i = 0; i < geometry.vertices.size(); ++i) {
+    scene_detail::require_finite(geometry.vertices[i], "polygon", "vertex " + std::to_string(i));
+    scene_detail::extend(geometry.box, convert<double>(geometry.vertices[i]));
+    wide.push_back(convert<long double>(geometry.vertices[i]));
+  }
+  geometry.normal = scene_detail::unit_vector<T>(newell_normal(PolygonView<long double>{wide.data(), wide.size()}));
+  return impl.add(std::move(geometry));
+}
+
+template <class T>
+void Scene<T>::commit() {
+  require(impl_).commit();
+}
+
+template <class T>
+Kernel Scene<T>::kernel() const noexcept {
+  return impl_ ? impl_->kernel : Kernel::exact;
+}
+
+template <class T>
+PrimitiveKind Scene<T>::kind(std::uint32_t geometry) const {
+  const Impl& impl = require(impl_);
+  if (geometry >= impl.geometries.size()) {
+    throw std::out_of_range("raykit::Scene::kind: no geometry " + std::to_string(geometry));
+  }
+  return impl.geometries[geometry]->kind();
+}
+
+template <class T>
+std::optional<SceneHit<T>> Scene<T>::intersect(const Ray<T>& ray) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return impl.intersect(ray);
+}
+
+template <class T>
+bool Scene<T>::occluded(const Ray<T>& ray) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return impl.occluded(ray);
+}
+
+template <class T>
+std::vector<SceneHit<T>> Scene<T>::all_hits(const Ray<T>& ray) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return impl.all_hits(ray);
+}
+
+template <class T>
+std::vector<std::optional<SceneHit<T>>> Scene<T>::intersect(RayBatch<T> rays) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return for_each_ray<T, std::optional<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.intersect(ray); });
+}
+
+template <class T>
+std::vector<std::uint8_t> Scene<T>::occluded(RayBatch<T> rays) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return for_each_ray<T, std::uint8_t>(rays, [&](const Ray<T>& ray) {
+    return static_cast<std::uint8_t>(impl.occluded(ray) ? 1 : 0);
+  });
+}
+
+template <class T>
+std::vector<std::vector<SceneHit<T>>> Scene<T>::all_hits(RayBatch<T> rays) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return for_each_ray<T, std::vector<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.all_hits(ray); });
+}
+
+template class Scene<float>;
+template class Scene<double>;
+
+}  // namespace raykit

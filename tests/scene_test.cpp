@@ -1,0 +1,952 @@
+// raykit::Scene (lib/scene, header raykit/scene.hpp): Embree finds the candidates, raykit's
+// routines decide. Asserted:
+//   - on a scene of meshes (cube, tetrahedra, an icosphere with vertex normals), spheres, planes
+//     and polygons, in three layouts (compact; with a patch of tiny triangles far from the rest;
+//     sparse: the cube, a sphere, a plane and the far patch), with thousands of seeded rays of
+//     nine families (random, aimed at vertices, aimed at edges, grazing and coplanar, starting
+//     inside, bounded and unbounded ranges, far-away origins, axis-aligned, at the far patch):
+//     with exact and exact_half_open, intersect equals a brute-force loop over every primitive
+//     with the same raykit routine (the same t to the bit, the same geometry and primitive under
+//     the tie rule, the same barycentrics), occluded is true iff the brute force finds a hit,
+//     and all_hits equals the brute force's sorted crossings; with moller_trumbore and
+//     watertight the header's weaker promise (every hit near its primitive is found, see
+//     compare()), and the rays that differ at all are counted and reported;
+//   - embree_native (Embree's own triangles) hits the same triangle as exact on clear interior
+//     rays, with t and barycentrics close;
+//   - the batch calls give the single-ray answers, deterministically; the tie rule; normals;
+//     invalid rays, the empty scene, queries before commit and bad adds; coordinates near
+//     double's range (answered by testing every primitive); Embree errors as exceptions;
+//   - all_hits with exact_half_open crosses a closed mesh an odd number of times from inside and
+//     an even number from outside, for rays aimed exactly at vertices and edges.
+// Knobs: RAYKIT_SCENE_RAYS (rays per family, default 300), RAYKIT_ORACLE_SEED.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "embree_device.hpp"  // lib/scene/src: the Embree error handling, tested directly
+#include "raykit/scene.hpp"
+#include "support/closed_meshes.hpp"
+#include "support/hexfloat.hpp"
+#include "support/off_reader.hpp"
+#include "support/oracle_suite.hpp"
+#include "support/scene_reference.hpp"
+
+using raykit::Kernel;
+using raykit::Ray;
+using raykit::Scene;
+using raykit::SceneHit;
+using raykit::TriangleMesh;
+using raykit::Vec3;
+using raykit_test::hex;
+using raykit_test::Random;
+
+namespace {
+
+constexpr Kernel decided_kernels[] = {Kernel::moller_trumbore, Kernel::watertight, Kernel::exact,
+                                      Kernel::exact_half_open};
+constexpr Kernel all_kernels[] = {Kernel::moller_trumbore, Kernel::watertight, Kernel::exact,
+                                  Kernel::exact_half_open, Kernel::embree_native};
+
+const char* kernel_name(Kernel kernel) {
+  switch (kernel) {
+    case Kernel::moller_trumbore: return "moller_trumbore";
+    case Kernel::watertight: return "watertight";
+    case Kernel::exact: return "exact";
+    case Kernel::exact_half_open: return "exact_half_open";
+    case Kernel::embree_native: return "embree_native";
+  }
+  return "?";
+}
+
+std::size_t rays_per_family() {
+  static const std::size_t rays =
+      static_cast<std::size_t>(raykit_test::environment_number("RAYKIT_SCENE_RAYS", 300));
+  return rays;
+}
+
+// ---- the test scene ------------------------------------------------------------------------
+
+template <class T>
+TriangleMesh<T> cube(const Vec3<double>& center, double half) {
+  TriangleMesh<T> mesh;
+  for (int i = 0; i < 8; ++i) {
+    mesh.positions.push_back(raykit::convert<T>(
+        center + Vec3<double>{(i & 1) ? half : -half, (i & 2) ? half : -half, (i & 4) ? half : -half}));
+  }
+  // outward, counter-clockwise seen from outside
+  mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return mesh;
+}
+
+template <class T>
+TriangleMesh<T> tetrahedron(const std::array<Vec3<double>, 4>& corners) {
+  TriangleMesh<T> mesh;
+  for (const auto& corner : corners) mesh.positions.push_back(raykit::convert<T>(corner));
+  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return mesh;
+}
+
+// The icosphere of closed_meshes.hpp around center, with its unit vertex normals.
+template <class T>
+TriangleMesh<T> ball_mesh(const Vec3<double>& center, double radius, int subdivisions) {
+  const raykit_test::SourceMesh source = raykit_test::icosphere(subdivisions);
+  TriangleMesh<T> mesh;
+  for (const Vec3<double>& v : source.vertices) {
+    mesh.positions.push_back(raykit::convert<T>(center + radius * v));
+    mesh.normals.push_back(raykit::convert<T>(v));
+  }
+  mesh.triangles = source.triangles;
+  return mesh;
+}
+
+// A grid of n x n cells of size h, two triangles each, in a tilted plane at `corner`.
+template <class T>
+TriangleMesh<T> patch(const Vec3<double>& corner, double h, int n) {
+  TriangleMesh<T> mesh;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      mesh.positions.push_back(raykit::convert<T>(corner + Vec3<double>{i * h, j * h, 0.3 * (i + j) * h}));
+    }
+  }
+  const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  return mesh;
+}
+
+template <class T>
+std::vector<Vec3<T>> polygon(std::initializer_list<Vec3<double>> vertices) {
+  std::vector<Vec3<T>> result;
+  for (const auto& v : vertices) result.push_back(raykit::convert<T>(v));
+  return result;
+}
+
+// The far patch: tiny triangles far from the rest, so that the scene's padding (relative to its
+// size) dwarfs them and Embree's float ray is far from the caller's ray in absolute terms.
+template <class T>
+struct FarPatch {
+  static Vec3<double> corner() { return std::is_same_v<T, float> ? Vec3<double>{3000, -2000, 1500} : Vec3<double>{1e6, -2e6, 5e5}; }
+  static double cell() { return std::is_same_v<T, float> ? 1e-2 : 1e-6; }
+};
+
+// compact: the scene's primitives close together; spread: with the far patch; sparse: the cube,
+// a sphere, a plane and the far patch.
+enum class Layout { compact, spread, sparse };
+const char* layout_name(Layout layout) {
+  switch (layout) {
+    case Layout::compact: return "compact";
+    case Layout::spread: return "spread (with the far patch)";
+    case Layout::sparse: return "sparse (cube, sphere, plane, far patch)";
+  }
+  return "?";
+}
+
+// A Scene<T> and its brute-force reference, built by the same adds; the aim points of the rays.
+template <class T>
+struct TestScene {
+  explicit TestScene(Kernel kernel, Layout layout)
+      : scene(kernel), reference(kernel == Kernel::embree_native ? Kernel::exact : kernel) {
+    add(cube<T>({0, 0, 0}, 1));
+    if (layout == Layout::sparse) {
+      // only the cube, a sphere, a plane and the far patch: Embree's leaves are small, so a
+      // float ray that strayed from the caller's ray would miss the patch's triangles
+      add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
+      add(raykit::Plane<T>{{0, 1, 0}, 4});
+      far_patch_id = 3;
+      add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
+      scene.commit();
+      return;
+    }
+    add(tetrahedron<T>({Vec3<double>{3, 0, 0}, {4, 0, 0}, {3, 1.5, 0}, {3.2, 0.3, 1.2}}));
+    add(tetrahedron<T>({Vec3<double>{0.5, 0.5, 0.5}, {1.8, 0.6, 0.4}, {0.6, 1.9, 0.5}, {0.7, 0.6, 1.7}}));
+    add(ball_mesh<T>({0, 3.5, 0.5}, 1.2, 2));
+    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
+    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{0.2, -0.1, 0.1}), T(0.4)});
+    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-1.5, 2.5, 2}), T(0.5)});
+    add(raykit::Plane<T>{{0, 1, 0}, 4});                      // y = -4
+    add(raykit::Plane<T>{{3, 0, 3}, T(15)});                  // x + z = -5
+    add(polygon<T>({{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}));   // above the cube
+    add(polygon<T>({{-4, -3, -2}, {-1, -3, -2}, {-1, -2, -2}, {-3, -2, -2}, {-3, 0, -2}, {-4, 0, -2}}));  // L
+    add(polygon<T>({{2, -2, 1}, {3, -2.2, 1.5}, {3.3, -1.5, 2}, {2.5, -1, 2}, {1.8, -1.4, 1.3}}));  // tilted
+    if (layout == Layout::spread) {
+      far_patch_id = 12;
+      add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
+    }
+    scene.commit();
+  }
+
+  template <class Shape>
+  void add(const Shape& shape) {
+    const std::uint32_t id = scene.add(shape);
+    REQUIRE(reference.add(shape) == id);
+    collect(shape, id);
+  }
+
+  void collect(const TriangleMesh<T>& mesh, std::uint32_t id) {
+    const bool far = id == far_patch_id;
+    for (const auto& p : mesh.positions) (far ? far_vertices : vertices).push_back(p);
+    for (const auto& t : mesh.triangles) {
+      const raykit::Triangle<T> tri{mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+      (far ? far_triangles : triangles).push_back(tri);
+    }
+  }
+  void collect(const std::vector<Vec3<T>>& vertices_, std::uint32_t) {
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+      vertices.push_back(vertices_[i]);
+      edges.push_back({vertices_[i], vertices_[(i + 1) % vertices_.size()]});
+    }
+    faces.push_back(vertices_);
+  }
+  void collect(const raykit::Sphere<T>& sphere, std::uint32_t) { spheres.push_back(sphere); }
+  void collect(const raykit::Plane<T>&, std::uint32_t) {}
+
+  std::uint32_t far_patch_id = ~0u;
+  Scene<T> scene;
+  raykit_test::ReferenceScene<T> reference;
+  std::vector<Vec3<T>> vertices, far_vertices;
+  std::vector<raykit::Triangle<T>> triangles, far_triangles;
+  std::vector<std::array<Vec3<T>, 2>> edges;
+  std::vector<std::vector<Vec3<T>>> faces;
+  std::vector<raykit::Sphere<T>> spheres;
+};
+
+// ---- rays ------------------------------------------------------------------------------------
+
+enum class Family { random, vertices, edges, grazing, inside, bounded, far_origin, axis_aligned, far_patch };
+constexpr Family families[] = {Family::random,  Family::vertices,   Family::edges,
+                               Family::grazing, Family::inside,     Family::bounded,
+                               Family::far_origin, Family::axis_aligned, Family::far_patch};
+
+const char* family_name(Family family) {
+  switch (family) {
+    case Family::random: return "random";
+    case Family::vertices: return "aimed at vertices";
+    case Family::edges: return "aimed at edges";
+    case Family::grazing: return "grazing and coplanar";
+    case Family::inside: return "starting inside";
+    case Family::bounded: return "bounded and unbounded ranges";
+    case Family::far_origin: return "far-away origins";
+    case Family::axis_aligned: return "axis-aligned";
+    case Family::far_patch: return "at the far patch";
+  }
+  return "?";
+}
+
+template <class T>
+Vec3<double> random_point(Random& random, double half) {
+  return {random.uniform(-half, half), random.uniform(-half, half), random.uniform(-half, half)};
+}
+
+template <class T>
+Vec3<T> pick(Random& random, const std::vector<Vec3<T>>& points) {
+  return points[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(points.size()) - 1))];
+}
+template <class T>
+raykit::Triangle<T> pick(Random& random, const std::vector<raykit::Triangle<T>>& triangles) {
+  return triangles[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(triangles.size()) - 1))];
+}
+
+// A point of the triangle with barycentrics drawn uniformly.
+template <class T>
+Vec3<double> point_in(Random& random, const raykit::Triangle<T>& tri) {
+  double u = random.unit(), v = random.unit();
+  if (u + v > 1) {
+    u = 1 - u;
+    v = 1 - v;
+  }
+  const Vec3<double> a = raykit::convert<double>(tri.a);
+  return a + u * (raykit::convert<double>(tri.b) - a) + v * (raykit::convert<double>(tri.c) - a);
+}
+
+template <class T>
+Ray<T> toward(const Vec3<double>& origin, const Vec3<T>& target) {
+  const Vec3<T> o = raykit::convert<T>(origin);
+  return Ray<T>{o, target - o};
+}
+
+template <class T>
+Ray<T> make_ray(const TestScene<T>& test, Family family, Random& random) {
+  const Vec3<double> outside = random_point<T>(random, 6);
+  switch (family) {
+    case Family::random:
+      return Ray<T>{raykit::convert<T>(outside), raykit::convert<T>(random_point<T>(random, 1))};
+    case Family::vertices:
+      return toward(outside, pick(random, test.vertices));
+    case Family::edges: {
+      const bool polygon_edge = random.chance(0.2) && !test.edges.empty();
+      Vec3<double> a, b;
+      if (polygon_edge) {
+        const auto& edge = test.edges[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(test.edges.size()) - 1))];
+        a = raykit::convert<double>(edge[0]);
+        b = raykit::convert<double>(edge[1]);
+      } else {
+        const raykit::Triangle<T> tri = pick(random, test.triangles);
+        a = raykit::convert<double>(tri.a);
+        b = raykit::convert<double>(tri.b);
+      }
+      return toward(outside, raykit::convert<T>(a + random.unit() * (b - a)));
+    }
+    case Family::grazing: {
+      // through a point of a face, along the face's plane, tilted by nothing or by a tiny angle
+      const raykit::Triangle<T> tri = pick(random, test.triangles);
+      const Vec3<double> through = point_in(random, tri);
+      const Vec3<double> a = raykit::convert<double>(tri.a), b = raykit::convert<double>(tri.b), c = raykit::convert<double>(tri.c);
+      const Vec3<double> normal = raykit::normalize(raykit::cross(b - a, c - a));
+      const Vec3<double> along = raykit::normalize((random.chance(0.5) ? b - a : c - b) + random.uniform(-0.3, 0.3) * (c - a));
+      const double tilts[] = {0, 1e-3, 1e-6, 1e-9, 1e-14};
+      const double tilt = tilts[random.integer(0, 4)] * random.sign();
+      const Vec3<double> dir = along + tilt * normal;
+      return Ray<T>{raykit::convert<T>(through - random.uniform(1, 4) * dir), raykit::convert<T>(dir)};
+    }
+    case Family::inside: {
+      Vec3<double> origin;
+      const double u = random.unit();
+      if (u < 0.4) {
+        origin = random_point<T>(random, 0.95);  // the cube (and maybe the small sphere)
+      } else if (u < 0.7) {
+        origin = Vec3<double>{0, 3.5, 0.5} + random_point<T>(random, 0.6);  // the icosphere
+      } else {
+        const raykit::Sphere<T>& sphere = test.spheres[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(test.spheres.size()) - 1))];
+        origin = raykit::convert<double>(sphere.center) + random_point<T>(random, 0.5 * sphere.radius);
+      }
+      return Ray<T>{raykit::convert<T>(origin), raykit::convert<T>(random_point<T>(random, 1))};
+    }
+    case Family::bounded: {
+      Ray<T> ray = random.chance(0.5) ? toward(outside, pick(random, test.vertices))
+                                      : Ray<T>{raykit::convert<T>(outside), raykit::convert<T>(random_point<T>(random, 1))};
+      const double u = random.unit();
+      if (u < 0.15) {
+        ray.tmin = -std::numeric_limits<T>::infinity();
+        ray.tmax = std::numeric_limits<T>::infinity();
+      } else if (u < 0.25) {
+        ray.tmin = -std::numeric_limits<T>::infinity();
+        ray.tmax = static_cast<T>(random.uniform(-2, 2));
+      } else if (u < 0.35) {
+        ray.tmin = ray.tmax = static_cast<T>(random.uniform(0, 2));
+      } else {
+        ray.tmin = static_cast<T>(random.uniform(-3, 1.5));
+        ray.tmax = ray.tmin + static_cast<T>(random.uniform(0, 3));
+      }
+      return ray;
+    }
+    case Family::far_origin: {
+      const double distance = std::is_same_v<T, float> ? random.log_uniform(1e3, 1e7) : random.log_uniform(1e6, 1e14);
+      const Vec3<double> from = distance * raykit::normalize(random_point<T>(random, 1) + Vec3<double>{0, 0, 1e-3});
+      const Vec3<T> target = random.chance(0.5) ? pick(random, test.vertices) : raykit::convert<T>(random_point<T>(random, 2));
+      return toward(from, target);
+    }
+    case Family::axis_aligned: {
+      Vec3<double> dir{0, 0, 0};
+      const int axis = static_cast<int>(random.integer(0, 2));
+      const double sign = random.sign();
+      if (axis == 0) dir.x = sign;
+      if (axis == 1) dir.y = sign;
+      if (axis == 2) dir.z = sign;
+      if (random.chance(0.3)) dir = dir + Vec3<double>{random.uniform(-1, 1), 0, 0};  // one zero component left
+      Vec3<double> origin = random_point<T>(random, 3);
+      if (random.chance(0.3)) origin = raykit::convert<double>(pick(random, test.vertices)) - 4.0 * dir;  // through a vertex
+      return Ray<T>{raykit::convert<T>(origin), raykit::convert<T>(dir)};
+    }
+    case Family::far_patch: {
+      if (test.far_triangles.empty()) return Ray<T>{raykit::convert<T>(outside), raykit::convert<T>(random_point<T>(random, 1))};
+      const double h = FarPatch<T>::cell();
+      const Vec3<T> target = random.chance(0.5) ? pick(random, test.far_vertices)
+                                                : raykit::convert<T>(point_in(random, pick(random, test.far_triangles)));
+      const Vec3<double> from = random.chance(0.7)
+                                    ? raykit::convert<double>(target) + (20 * h) * (random_point<T>(random, 1) + Vec3<double>{0, 0, 1.5})
+                                    : outside;
+      return toward(from, target);
+    }
+  }
+  return Ray<T>{};
+}
+
+// ---- comparisons -----------------------------------------------------------------------------
+
+template <class T>
+bool same(const SceneHit<T>& hit, const raykit_test::ReferenceHit<T>& reference) {
+  return hit.t == reference.t && hit.geometry == reference.geometry && hit.primitive == reference.primitive &&
+         hit.b0 == reference.b0 && hit.b1 == reference.b1 && hit.b2 == reference.b2;
+}
+template <class T>
+std::string describe(const std::optional<SceneHit<T>>& hit) {
+  if (!hit) return "miss";
+  return "t " + hex(hit->t) + " geometry " + std::to_string(hit->geometry) + " primitive " + std::to_string(hit->primitive) +
+         " b " + hex(hit->b0) + " " + hex(hit->b1) + " " + hex(hit->b2);
+}
+template <class T>
+std::string describe(const std::optional<raykit_test::ReferenceHit<T>>& hit) {
+  if (!hit) return "miss";
+  return "t " + hex(hit->t) + " geometry " + std::to_string(hit->geometry) + " primitive " + std::to_string(hit->primitive) +
+         " b " + hex(hit->b0) + " " + hex(hit->b1) + " " + hex(hit->b2);
+}
+template <class T>
+bool same_hit(const SceneHit<T>& a, const SceneHit<T>& b) {
+  return a.t == b.t && a.geometry == b.geometry && a.primitive == b.primitive && a.b0 == b.b0 && a.b1 == b.b1 &&
+         a.b2 == b.b2 && a.geometric_normal == b.geometric_normal && a.shading_normal == b.shading_normal &&
+         a.kind == b.kind;
+}
+template <class T>
+bool same_hits(const std::vector<SceneHit<T>>& a, const std::vector<SceneHit<T>>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same_hit<T>);
+}
+
+// The exact kernels: the scene's answers are the brute force's, all of them. The fast kernels
+// can "hit" a primitive the ray misses by far more than the scene's padding (their rounding
+// grows with the distance of the origin and without bound for grazing rays); raykit/scene.hpp
+// promises every hit whose point lies within 2^-22 of the scene's extent of its primitive's
+// bounding box ("near" here), and only hits of the brute force. So for them: all_hits is a
+// subsequence of the brute force's and holds every near hit; intersect is the brute force's
+// closest when that one is near, else a brute-force hit between its closest and its first near
+// one; occluded is true when a near hit exists and false when no hit does. The rays on which
+// the fast kernels' answers differ from the brute force's at all are counted and reported.
+template <class T>
+std::string compare(const TestScene<T>& test, Kernel kernel, const Ray<T>& ray, bool& differs) {
+  const bool exact = kernel == Kernel::exact || kernel == Kernel::exact_half_open;
+  const auto expected = test.reference.closest(ray);
+  const auto expected_all = test.reference.hits(ray);
+  const auto hit = test.scene.intersect(ray);
+  const bool occluded = test.scene.occluded(ray);
+  const auto all = test.scene.all_hits(ray);
+  const long double near = std::ldexp(static_cast<long double>(test.reference.extent()), -22);
+  const auto is_near = [&](const raykit_test::ReferenceHit<T>& h) {
+    return test.reference.distance_from_primitive(ray, h) <= near;
+  };
+  const auto index_in_expected = [&](const SceneHit<T>& h) -> std::ptrdiff_t {
+    for (std::size_t i = 0; i < expected_all.size(); ++i) {
+      if (same(h, expected_all[i])) return static_cast<std::ptrdiff_t>(i);
+    }
+    return -1;
+  };
+  bool all_same = all.size() == expected_all.size();
+  for (std::size_t i = 0; all_same && i < all.size(); ++i) all_same = same(all[i], expected_all[i]);
+  const bool closest_same = hit.has_value() == expected.has_value() && (!hit || same(*hit, *expected));
+  differs = !all_same || !closest_same || occluded != expected.has_value();
+
+  std::string problem;
+  if (exact) {
+    if (!closest_same) problem += " intersect " + describe(hit) + ", brute force " + describe(expected) + ";";
+    if (occluded != expected.has_value()) problem += " occluded " + std::to_string(occluded) + ";";
+    if (!all_same) problem += " all_hits: " + std::to_string(all.size()) + " hits, brute force " + std::to_string(expected_all.size()) + ";";
+    return problem;
+  }
+  // all_hits: an increasing subsequence of the brute force's, with every near hit
+  std::ptrdiff_t previous = -1;
+  std::vector<bool> reported(expected_all.size(), false);
+  for (const SceneHit<T>& h : all) {
+    const std::ptrdiff_t at = index_in_expected(h);
+    if (at <= previous) {
+      problem += " all_hits: " + describe(std::optional<SceneHit<T>>(h)) + " is not a brute-force hit (or out of order);";
+      break;
+    }
+    reported[static_cast<std::size_t>(at)] = true;
+    previous = at;
+  }
+  std::optional<raykit_test::ReferenceHit<T>> first_near;
+  for (std::size_t i = 0; i < expected_all.size(); ++i) {
+    if (!is_near(expected_all[i])) continue;
+    if (!first_near) first_near = expected_all[i];
+    if (!reported[i]) problem += " all_hits misses the near hit " + describe(std::optional<raykit_test::ReferenceHit<T>>(expected_all[i])) + ";";
+  }
+  // intersect
+  if (expected && is_near(*expected)) {
+    if (!closest_same) problem += " intersect " + describe(hit) + ", brute force " + describe(expected) + " (near);";
+  } else if (hit) {
+    const std::ptrdiff_t at = index_in_expected(*hit);
+    const auto as_reference = at >= 0 ? expected_all[static_cast<std::size_t>(at)] : raykit_test::ReferenceHit<T>{};
+    if (at < 0 || !expected || raykit_test::reference_order(as_reference, *expected) ||
+        (first_near && raykit_test::reference_order(*first_near, as_reference))) {
+      problem += " intersect " + describe(hit) + " is not between the brute force's closest " + describe(expected) +
+                 " and its first near hit;";
+    }
+  } else if (first_near) {
+    problem += " intersect misses, the brute force has the near hit " + describe(first_near) + ";";
+  }
+  // occluded
+  if (first_near && !occluded) problem += " occluded is false with a near hit;";
+  if (occluded && !expected) problem += " occluded is true without any hit;";
+  return problem;
+}
+
+template <class T>
+void check_against_brute_force(Kernel kernel, Layout layout) {
+  const std::string precision = raykit_test::precision_name<T>();
+  INFO(precision << ", kernel " << kernel_name(kernel) << ", " << layout_name(layout));
+  const TestScene<T> test(kernel, layout);
+  std::size_t rays = 0, hit_rays = 0, crossings = 0, failures = 0, differing = 0;
+  std::vector<std::string> examples;
+  std::ostringstream differing_families;
+  for (const Family family : families) {
+    const std::uint64_t stream = raykit_test::family_id(std::string("scene/") + family_name(family) + "/" + precision);
+    std::size_t differing_here = 0;
+    for (std::size_t index = 0; index < rays_per_family(); ++index) {
+      Random random(raykit_test::oracle_seed(), stream, index);
+      const Ray<T> ray = make_ray(test, family, random);
+      ++rays;
+      hit_rays += test.reference.closest(ray).has_value();
+      crossings += test.reference.hits(ray).size();
+      bool differs = false;
+      const std::string problem = compare(test, kernel, ray, differs);
+      differing_here += differs;
+      if (!problem.empty()) {
+        ++failures;
+        if (examples.size() < 8) {
+          examples.push_back(std::string(family_name(family)) + " ray " + std::to_string(index) + " " + hex(ray) + ":" + problem);
+        }
+      }
+    }
+    if (differing_here != 0) differing_families << " " << family_name(family) << " " << differing_here << ";";
+    differing += differing_here;
+  }
+  for (const std::string& example : examples) UNSCOPED_INFO(example);
+  INFO(rays << " rays, " << hit_rays << " hitting, " << crossings << " crossings");
+  CHECK(failures == 0);
+  // the families reach the scene: most rays hit something
+  CHECK(hit_rays * 2 > rays);
+  if (differing != 0) {
+    WARN("[scene] " << precision << " " << kernel_name(kernel) << ", " << layout_name(layout) << ": " << differing << " of "
+                    << rays << " rays differ from the brute force (fast-kernel hits far from their primitive):"
+                    << differing_families.str());
+  }
+  if (kernel == Kernel::exact || kernel == Kernel::exact_half_open) CHECK(differing == 0);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("scene: intersect, occluded and all_hits equal brute force", "[unit][special]", float, double) {
+  for (const Kernel kernel : decided_kernels) {
+    for (const Layout layout : {Layout::compact, Layout::spread, Layout::sparse}) {
+      check_against_brute_force<TestType>(kernel, layout);
+    }
+  }
+}
+
+// embree_native decides with Embree's float triangles, so it is compared loosely: on rays aimed
+// at a triangle's interior whose exact closest hit is clear (barycentrics >= 0.05, no other hit
+// within 1e-3 of its t), it must hit the same triangle, with t and barycentrics close. Only the
+// compact layout: Embree's float vertices have float's resolution relative to the whole scene,
+// which the far patch makes a million times larger than the other triangles (raykit/scene.hpp).
+TEMPLATE_TEST_CASE("scene: embree_native agrees with exact on clear interior rays", "[unit]", float, double) {
+  using T = TestType;
+  {
+    const TestScene<T> native(Kernel::embree_native, Layout::compact);
+    const TestScene<T> exact(Kernel::exact, Layout::compact);
+    const std::uint64_t stream = raykit_test::family_id(std::string("scene/native/") + raykit_test::precision_name<T>());
+    std::size_t clear = 0, agree = 0, rays = 0;
+    std::vector<std::string> examples;
+    for (std::size_t index = 0; index < 4 * rays_per_family(); ++index) {
+      Random random(raykit_test::oracle_seed(), stream, index);
+      const raykit::Triangle<T> tri = pick(random, exact.triangles);
+      const Vec3<double> a = raykit::convert<double>(tri.a), b = raykit::convert<double>(tri.b), c = raykit::convert<double>(tri.c);
+      const double u = random.uniform(0.2, 0.6), v = random.uniform(0.1, 0.8 - u);
+      const Vec3<double> target = a + u * (b - a) + v * (c - a);
+      const Ray<T> ray = toward(target + random_point<T>(random, 6), raykit::convert<T>(target));
+      ++rays;
+      const auto all = exact.scene.all_hits(ray);
+      if (all.empty()) continue;
+      const SceneHit<T>& first = all.front();
+      const bool isolated = all.size() == 1 || all[1].t > first.t + 1e-3 * std::max<T>(1, first.t);
+      if (first.kind != raykit::PrimitiveKind::triangle || std::min({first.b0, first.b1, first.b2}) < T(0.05) || !isolated) continue;
+      ++clear;
+      const auto hit = native.scene.intersect(ray);
+      const double tolerance = std::is_same_v<T, float> ? 1e-4 : 1e-5;
+      const bool same_triangle = hit && hit->geometry == first.geometry && hit->primitive == first.primitive;
+      const bool close = hit && std::abs(hit->t - first.t) <= tolerance * std::max<T>(1, first.t) &&
+                         std::abs(hit->b0 - first.b0) <= 1e-3 && std::abs(hit->b1 - first.b1) <= 1e-3 &&
+                         std::abs(hit->b2 - first.b2) <= 1e-3;
+      if (same_triangle && close && native.scene.occluded(ray)) {
+        ++agree;
+      } else if (examples.size() < 8) {
+        examples.push_back(hex(ray) + ": embree_native " + describe(hit) + ", exact " + describe(std::optional<SceneHit<T>>(first)));
+      }
+    }
+    for (const std::string& example : examples) UNSCOPED_INFO(example);
+    INFO(rays << " rays, " << clear << " clear");
+    CHECK(agree == clear);
+    CHECK(clear * 2 > rays);
+  }
+}
+
+// Batches: each answer is the single-ray answer, bit for bit (normals included), in ray order,
+// and running the batch again gives the same answers.
+TEMPLATE_TEST_CASE("scene: the batch calls give the single-ray answers", "[unit]", float, double) {
+  using T = TestType;
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::spread);
+    std::vector<Ray<T>> rays;
+    for (const Family family : families) {
+      for (std::size_t index = 0; index < 60; ++index) {
+        Random random(raykit_test::oracle_seed(), raykit_test::family_id(std::string("scene/batch/") + family_name(family)), index);
+        rays.push_back(make_ray(test, family, random));
+      }
+    }
+    rays.push_back(Ray<T>{{0, 0, 0}, {0, 0, 0}});                                       // zero direction
+    rays.push_back(Ray<T>{{std::numeric_limits<T>::quiet_NaN(), 0, 0}, {1, 0, 0}});      // NaN origin
+    const raykit::RayBatch<T> batch{rays.data(), rays.size()};
+    const auto closest = test.scene.intersect(batch);
+    const auto occluded = test.scene.occluded(batch);
+    const auto all = test.scene.all_hits(batch);
+    REQUIRE(closest.size() == rays.size());
+    REQUIRE(occluded.size() == rays.size());
+    REQUIRE(all.size() == rays.size());
+    std::size_t mismatches = 0, hits = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const auto single = test.scene.intersect(rays[i]);
+      hits += single.has_value();
+      mismatches += single.has_value() != closest[i].has_value() || (single && !same_hit(*single, *closest[i]));
+      mismatches += (test.scene.occluded(rays[i]) ? 1 : 0) != occluded[i];
+      mismatches += !same_hits(test.scene.all_hits(rays[i]), all[i]);
+    }
+    CHECK(mismatches == 0);
+    CHECK(hits * 2 > rays.size());
+    const auto again = test.scene.intersect(batch);
+    std::size_t repeated_differently = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      repeated_differently += again[i].has_value() != closest[i].has_value() || (again[i] && !same_hit(*again[i], *closest[i]));
+    }
+    CHECK(repeated_differently == 0);
+    CHECK(test.scene.intersect(raykit::RayBatch<T>{nullptr, 0}).empty());
+  }
+}
+
+// Equal t: the smaller (geometry, primitive) wins, whatever order Embree visits them in.
+TEMPLATE_TEST_CASE("scene: ties go to the smaller geometry, then the smaller primitive", "[unit][special]", float, double) {
+  using T = TestType;
+  // Triangles 0..3 fan around the shared vertex (1, 1, 0); 2 and 3 share the edge from it to
+  // (2, 1, 0) with 0 and 1 listed after (so Morton order does not favour the lower index).
+  TriangleMesh<T> fan;
+  fan.positions = {{1, 1, 0}, {2, 1, 0}, {1, 2, 0}, {0, 1, 0}, {1, 0, 0}};
+  fan.triangles = {{0, 3, 4}, {0, 4, 1}, {0, 1, 2}, {0, 2, 3}};
+  for (const Kernel kernel : {Kernel::exact, Kernel::watertight}) {
+    INFO("kernel " << kernel_name(kernel));
+    Scene<T> scene(kernel);
+    const std::uint32_t plane = scene.add(raykit::Plane<T>{{0, 0, 2}, 0});  // z = 0: geometry 0
+    const std::uint32_t first = scene.add(fan);
+    const std::uint32_t second = scene.add(fan);  // a coincident copy: geometry 2
+    scene.commit();
+    REQUIRE((plane == 0 && first == 1 && second == 2));
+    // through the shared edge (1.5, 1, 0) of triangles 1 and 2
+    const Ray<T> edge_ray{{T(1.5), 1, 4}, {0, 0, -1}};
+    const auto hit = scene.intersect(edge_ray);
+    REQUIRE(hit);
+    CHECK(hit->t == 4);
+    CHECK(hit->geometry == 0);  // the plane
+    const auto all = scene.all_hits(edge_ray);
+    REQUIRE(all.size() == 5);  // the plane, triangles 1 and 2 of each mesh
+    const std::array<std::array<std::uint32_t, 2>, 5> order{{{0, 0}, {1, 1}, {1, 2}, {2, 1}, {2, 2}}};
+    for (std::size_t i = 0; i < 5; ++i) {
+      CHECK(all[i].t == 4);
+      CHECK(all[i].geometry == order[i][0]);
+      CHECK(all[i].primitive == order[i][1]);
+    }
+    // without the plane: the smaller primitive of the first mesh; through the shared vertex,
+    // every triangle of both meshes hits and primitive 0 of geometry 0 wins
+    Scene<T> meshes(kernel);
+    meshes.add(fan);
+    meshes.add(fan);
+    meshes.commit();
+    const auto on_edge = meshes.intersect(edge_ray);
+    REQUIRE(on_edge);
+    CHECK((on_edge->geometry == 0 && on_edge->primitive == 1));
+    const Ray<T> vertex_ray{{1, 1, 3}, {0, 0, -1}};
+    const auto on_vertex = meshes.intersect(vertex_ray);
+    REQUIRE(on_vertex);
+    CHECK((on_vertex->geometry == 0 && on_vertex->primitive == 0 && on_vertex->t == 3));
+    CHECK(meshes.all_hits(vertex_ray).size() == 8);
+  }
+}
+
+TEMPLATE_TEST_CASE("scene: invalid rays miss", "[unit][special]", float, double) {
+  using T = TestType;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::compact);
+    const Ray<T> valid{{5, 0.25, 0.5}, {-1, 0, 0}};
+    REQUIRE(test.scene.intersect(valid));
+    const Ray<T> invalid[] = {
+        {{nan, 0.25, 0.5}, {-1, 0, 0}},    {{5, 0.25, 0.5}, {-1, nan, 0}},   {{inf, 0.25, 0.5}, {-1, 0, 0}},
+        {{5, 0.25, 0.5}, {-inf, 0, 0}},    {{5, 0.25, 0.5}, {0, 0, 0}},      {{5, 0.25, 0.5}, {-1, 0, 0}, 2, 1},
+        {{5, 0.25, 0.5}, {-1, 0, 0}, nan}, {{5, 0.25, 0.5}, {-1, 0, 0}, 0, nan}};
+    for (const Ray<T>& ray : invalid) {
+      INFO(hex(ray));
+      CHECK_FALSE(test.scene.intersect(ray));
+      CHECK_FALSE(test.scene.occluded(ray));
+      CHECK(test.scene.all_hits(ray).empty());
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("scene: an empty scene, and a scene of planes only", "[unit]", float, double) {
+  using T = TestType;
+  for (const Kernel kernel : all_kernels) {
+    Scene<T> empty(kernel);
+    empty.commit();
+    const Ray<T> ray{{0, 0, 5}, {0, 0, -1}};
+    CHECK_FALSE(empty.intersect(ray));
+    CHECK_FALSE(empty.occluded(ray));
+    CHECK(empty.all_hits(ray).empty());
+    CHECK(empty.intersect(raykit::RayBatch<T>{&ray, 1}).front() == std::nullopt);
+    Scene<T> planes(kernel);
+    planes.add(raykit::Plane<T>{{0, 0, 1}, 1});   // z = -1
+    planes.add(raykit::Plane<T>{{0, 0, -2}, 2});  // z = 1
+    planes.commit();
+    const auto hit = planes.intersect(ray);
+    REQUIRE(hit);
+    CHECK(hit->t == 4);
+    CHECK(hit->geometry == 1);
+    CHECK(hit->kind == raykit::PrimitiveKind::plane);
+    CHECK(planes.kind(0) == raykit::PrimitiveKind::plane);
+    CHECK(planes.all_hits(ray).size() == 2);
+    CHECK(planes.occluded(ray));
+  }
+}
+
+TEMPLATE_TEST_CASE("scene: queries need a commit after every add", "[unit]", float, double) {
+  using T = TestType;
+  Scene<T> scene;
+  CHECK(scene.kernel() == Kernel::exact);  // the default
+  const Ray<T> ray{{0, 0, 5}, {0, 0, -1}};
+  CHECK_THROWS_AS(scene.intersect(ray), std::logic_error);
+  CHECK_THROWS_AS(scene.occluded(ray), std::logic_error);
+  CHECK_THROWS_AS(scene.all_hits(ray), std::logic_error);
+  CHECK_THROWS_AS(scene.intersect(raykit::RayBatch<T>{&ray, 1}), std::logic_error);
+  scene.add(raykit::Sphere<T>{{0, 0, 0}, 1});
+  scene.commit();
+  REQUIRE(scene.intersect(ray));
+  CHECK(scene.intersect(ray)->t == 4);
+  scene.add(raykit::Sphere<T>{{0, 0, 2}, 1});
+  CHECK_THROWS_WITH(scene.intersect(ray), Catch::Contains("commit"));
+  CHECK_THROWS_AS(scene.occluded(raykit::RayBatch<T>{&ray, 1}), std::logic_error);
+  scene.commit();
+  CHECK(scene.intersect(ray)->t == 2);
+  CHECK(scene.intersect(ray)->geometry == 1);
+  // a moved-from scene refuses politely; the moved-to one works
+  Scene<T> moved = std::move(scene);
+  CHECK(moved.intersect(ray)->t == 2);
+  CHECK_THROWS_AS(scene.intersect(ray), std::logic_error);  // NOLINT(bugprone-use-after-move): tested on purpose
+  CHECK_THROWS_AS(scene.add(raykit::Sphere<T>{{0, 0, 0}, 1}), std::logic_error);
+  CHECK_THROWS_AS(moved.kind(2), std::out_of_range);
+}
+
+TEMPLATE_TEST_CASE("scene: bad primitives are rejected by add", "[unit][special]", float, double) {
+  using T = TestType;
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  Scene<T> scene;
+  TriangleMesh<T> mesh = cube<T>({0, 0, 0}, 1);
+  TriangleMesh<T> bad_index = mesh;
+  bad_index.triangles[5][1] = 8;
+  CHECK_THROWS_WITH(scene.add(bad_index), Catch::Contains("triangle 5 uses vertex 8") && Catch::Contains("8 positions"));
+  CHECK_THROWS_AS(scene.add(bad_index), std::invalid_argument);
+  TriangleMesh<T> bad_normals = mesh;
+  bad_normals.normals.resize(7, Vec3<T>{0, 0, 1});
+  CHECK_THROWS_WITH(scene.add(bad_normals), Catch::Contains("7 normals for 8 positions"));
+  TriangleMesh<T> bad_uvs = mesh;
+  bad_uvs.uvs.resize(9, {0, 0});
+  CHECK_THROWS_WITH(scene.add(bad_uvs), Catch::Contains("9 uvs for 8 positions"));
+  TriangleMesh<T> bad_position = mesh;
+  bad_position.positions[3].y = nan;
+  CHECK_THROWS_WITH(scene.add(bad_position), Catch::Contains("position 3"));
+  TriangleMesh<T> bad_normal = mesh;
+  bad_normal.normals.assign(8, Vec3<T>{0, 0, 1});
+  bad_normal.normals[2].x = inf;
+  CHECK_THROWS_WITH(scene.add(bad_normal), Catch::Contains("normal 2"));
+  CHECK_THROWS_AS(scene.add(raykit::Sphere<T>{{0, 0, 0}, 0}), std::invalid_argument);
+  CHECK_THROWS_AS(scene.add(raykit::Sphere<T>{{0, 0, 0}, -1}), std::invalid_argument);
+  CHECK_THROWS_AS(scene.add(raykit::Sphere<T>{{0, nan, 0}, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(scene.add(raykit::Sphere<T>{{0, 0, 0}, inf}), std::invalid_argument);
+  CHECK_THROWS_AS(scene.add(raykit::Plane<T>{{0, 0, 0}, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(scene.add(raykit::Plane<T>{{0, 0, 1}, nan}), std::invalid_argument);
+  CHECK_THROWS_WITH(scene.add(std::vector<Vec3<T>>{{0, 0, 0}, {1, 0, 0}}), Catch::Contains("2 vertices"));
+  CHECK_THROWS_AS(scene.add(std::vector<Vec3<T>>{{0, 0, 0}, {1, 0, 0}, {0, nan, 0}}), std::invalid_argument);
+  // nothing was added: the first good add gets id 0
+  CHECK(scene.add(mesh) == 0);
+  // an empty mesh and a degenerate triangle are fine (they are never hit)
+  CHECK(scene.add(TriangleMesh<T>{}) == 1);
+  TriangleMesh<T> degenerate;
+  degenerate.positions = {{0, 0, 3}, {1, 0, 3}, {2, 0, 3}};
+  degenerate.triangles = {{0, 1, 2}};
+  CHECK(scene.add(degenerate) == 2);
+  scene.commit();
+  CHECK(scene.all_hits(Ray<T>{{0.5, 0, 5}, {0, 0, -1}}).size() == 2);  // the cube's top and bottom
+}
+
+TEMPLATE_TEST_CASE("scene: hit normals and kinds", "[unit]", float, double) {
+  using T = TestType;
+  Scene<T> scene;
+  TriangleMesh<T> triangle;
+  triangle.positions = {{0, 0, 0}, {4, 0, 0}, {0, 4, 0}};
+  triangle.triangles = {{0, 2, 1}};                          // clockwise seen from +z: normal -z
+  triangle.normals = {{0, 0, 2}, {1, 0, 1}, {0, 1, 1}};      // not unit, interpolated then normalised
+  const std::uint32_t mesh_id = scene.add(triangle);
+  const std::uint32_t sphere_id = scene.add(raykit::Sphere<T>{{10, 0, 0}, 2});
+  const std::uint32_t plane_id = scene.add(raykit::Plane<T>{{0, 0, 3}, 30});  // z = -10
+  const std::uint32_t polygon_id = scene.add(std::vector<Vec3<T>>{{-10, -1, -1}, {-10, 1, -1}, {-10, 1, 1}, {-10, -1, 1}});
+  scene.commit();
+  const auto near = [](T x, T y) { return std::abs(x - y) <= 8 * std::numeric_limits<T>::epsilon(); };
+  const auto unit = [&](const Vec3<T>& v) { return near(raykit::length(v), 1); };
+
+  const auto on_triangle = scene.intersect(Ray<T>{{1, 1, 5}, {0, 0, -1}});
+  REQUIRE(on_triangle);
+  CHECK(on_triangle->geometry == mesh_id);
+  CHECK(on_triangle->kind == raykit::PrimitiveKind::triangle);
+  CHECK(on_triangle->geometric_normal == Vec3<T>{0, 0, -1});
+  // barycentrics in the mesh's order (0, 2, 1): (1,1) = 0.5 a + 0.25 b + 0.25 c
+  CHECK((on_triangle->b0 == T(0.5) && on_triangle->b1 == T(0.25) && on_triangle->b2 == T(0.25)));
+  const Vec3<T> blend = raykit::normalize(Vec3<T>{0.25, 0.25, 1.5});  // 0.5 n0 + 0.25 n2 + 0.25 n1
+  CHECK(unit(on_triangle->shading_normal));
+  CHECK((near(on_triangle->shading_normal.x, blend.x) && near(on_triangle->shading_normal.y, blend.y) &&
+         near(on_triangle->shading_normal.z, blend.z)));
+
+  const auto on_sphere = scene.intersect(Ray<T>{{10, 0, 5}, {0, 0, -1}});
+  REQUIRE(on_sphere);
+  CHECK(on_sphere->geometry == sphere_id);
+  CHECK(on_sphere->kind == raykit::PrimitiveKind::sphere);
+  CHECK(on_sphere->geometric_normal == Vec3<T>{0, 0, 1});
+  CHECK(on_sphere->shading_normal == on_sphere->geometric_normal);
+  CHECK((on_sphere->b0 == 1 && on_sphere->b1 == 0 && on_sphere->b2 == 0 && on_sphere->primitive == 0));
+  const auto inside = scene.intersect(Ray<T>{{10, 0, 0}, {0, 3, 0}});  // from the centre: exit, outward
+  REQUIRE(inside);
+  CHECK(near(inside->t, T(2) / 3));
+  CHECK((near(inside->geometric_normal.y, 1) && unit(inside->geometric_normal)));
+
+  const auto on_plane = scene.intersect(Ray<T>{{20, 20, 0}, {0, 0, -2}});
+  REQUIRE(on_plane);
+  CHECK(on_plane->geometry == plane_id);
+  CHECK(on_plane->t == 5);
+  CHECK(on_plane->geometric_normal == Vec3<T>{0, 0, 1});
+
+  const auto on_polygon = scene.intersect(Ray<T>{{-5, 0, 0}, {-1, 0, 0}});
+  REQUIRE(on_polygon);
+  CHECK(on_polygon->geometry == polygon_id);
+  CHECK(on_polygon->kind == raykit::PrimitiveKind::polygon);
+  CHECK(on_polygon->geometric_normal == Vec3<T>{1, 0, 0});  // Newell: counter-clockwise in (y, z), about +x
+
+  // all_hits: a sphere crossed twice gives both roots, entering first
+  const auto through = scene.all_hits(Ray<T>{{10, 0, 5}, {0, 0, -1}});
+  REQUIRE(through.size() == 3);
+  CHECK((through[0].t == 3 && through[1].t == 7 && through[2].t == 15));
+  CHECK(through[1].geometric_normal == Vec3<T>{0, 0, -1});
+  CHECK(through[2].geometry == plane_id);
+  CHECK(scene.kind(sphere_id) == raykit::PrimitiveKind::sphere);
+}
+
+// exact_half_open owns every surface point once: along any ray, a closed mesh is crossed an odd
+// number of times from inside and an even number from outside, through vertices and edges too.
+TEMPLATE_TEST_CASE("scene: exact_half_open all_hits has the right parity on closed meshes", "[watertight]", float, double) {
+  using T = TestType;
+  raykit_test::SourceMesh box{"cube", {}, {}};
+  const TriangleMesh<double> cube_mesh = cube<double>({0, 0, 0}, 1);
+  box.vertices = cube_mesh.positions;
+  box.triangles = cube_mesh.triangles;
+  for (const raykit_test::SourceMesh& source : {box, raykit_test::icosphere(2), raykit_test::perturbed_uv_sphere(8, 12, 7)}) {
+    INFO(source.name);
+    REQUIRE(raykit_test::closedness_problem(source.triangles).empty());
+    const raykit_test::TestMesh<T> snapped = raykit_test::snapped<T>(source);
+    TriangleMesh<T> mesh;
+    mesh.positions = snapped.vertices;
+    mesh.triangles = snapped.triangles;
+    Scene<T> scene(Kernel::exact_half_open);
+    scene.add(raykit::Sphere<T>{{0, 0, 0}, T(0.05)});  // another geometry, ignored by the count
+    const std::uint32_t id = scene.add(mesh);
+    scene.commit();
+    std::size_t wrong = 0, inside_rays = 0, special = 0;
+    std::vector<std::string> examples;
+    const std::uint64_t stream = raykit_test::family_id("scene/parity/" + source.name + "/" + raykit_test::precision_name<T>());
+    for (std::size_t index = 0; index < 2 * rays_per_family(); ++index) {
+      Random random(raykit_test::oracle_seed(), stream, index);
+      // star-shaped about 0 with radii in [0.7, 1] (cube: [1, 1.73]): inside within 0.5 of the
+      // centre, outside beyond 1.8
+      const bool inside = random.chance(0.5);
+      const double radius = inside ? random.uniform(0.1, 0.5) : random.uniform(1.8, 3);
+      const Vec3<double> direction = raykit::normalize(random_point<T>(random, 1) + Vec3<double>{1e-3, 0, 0});
+      const Vec3<T> origin = raykit_test::grid_point(snapped, radius * direction);
+      const raykit_test::SurfaceTarget<T> target = raykit_test::aim_at_surface(snapped, random);
+      special += target.kind != raykit_test::TargetKind::interior;
+      const Ray<T> ray{origin, target.point - origin};
+      inside_rays += inside;
+      std::size_t crossings = 0;
+      for (const SceneHit<T>& hit : scene.all_hits(ray)) crossings += hit.geometry == id;
+      if (crossings % 2 != (inside ? 1u : 0u)) {
+        ++wrong;
+        if (examples.size() < 8) examples.push_back(hex(ray) + (inside ? " from inside: " : " from outside: ") + std::to_string(crossings) + " crossings");
+      }
+    }
+    for (const std::string& example : examples) UNSCOPED_INFO(example);
+    CHECK(wrong == 0);
+    CHECK(inside_rays > 0);
+    CHECK(special > rays_per_family());
+  }
+}
+
+// Embree's errors (the per-thread code and the callback's message) become std::runtime_error.
+TEST_CASE("scene: Embree errors become std::runtime_error with Embree's message", "[unit]") {
+  using raykit::scene_detail::EmbreeDevice;
+  CHECK_THROWS_WITH(EmbreeDevice("threads=not-a-number"), Catch::Contains("rtcNewDevice") && Catch::Contains("RTC_ERROR"));
+  const EmbreeDevice device;
+  CHECK_NOTHROW(device.check("nothing"));
+  raykit::scene_detail::EmbreeScene scene(rtcNewScene(device.get()));
+  const raykit::scene_detail::EmbreeGeometry geometry(rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
+  rtcAttachGeometryByID(scene.get(), geometry.get(), 0);
+  CHECK_NOTHROW(device.check("rtcAttachGeometryByID"));
+  rtcAttachGeometryByID(scene.get(), geometry.get(), 0);  // the id is taken: an Embree error
+  CHECK_THROWS_WITH(device.check("rtcAttachGeometryByID"),
+                    Catch::Contains("Embree error in rtcAttachGeometryByID") &&
+                        Catch::Contains("RTC_ERROR_INVALID_OPERATION") && Catch::Contains("geometry ID"));
+  CHECK_NOTHROW(device.check("after the error was reported"));  // reading the code clears it
+}
+
+// Coordinates near double's range: the float ray cannot be built (b - o overflows), so the scene
+// tests every primitive; its answers are still the brute force's.
+TEST_CASE("scene: coordinates near double's range agree with brute force", "[unit][special]") {
+  using T = double;
+  const double big = 1e308;
+  TriangleMesh<T> triangle;
+  triangle.positions = {{-big, -big, 0}, {big, -big, 0}, {0, big, 0}};
+  triangle.triangles = {{0, 1, 2}};
+  for (const Kernel kernel : decided_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    Scene<T> scene(kernel);
+    raykit_test::ReferenceScene<T> reference(kernel);
+    REQUIRE(scene.add(triangle) == reference.add(triangle));
+    const raykit::Sphere<T> sphere{{-big, 0, big}, 1e307};
+    REQUIRE(scene.add(sphere) == reference.add(sphere));
+    scene.commit();
+    const Ray<T> rays[] = {{{1.7e308, 0, 1e308}, {-1.7e308, 0, -1e308}},     // x: -1e308 - 1.7e308 overflows
+                           {{1.7e308, 1, 1e308}, {-1.3e308, 0, 0}},
+                           {{1.7e308, 0, 1e308}, {-1e308, 0, 0}, 0, 2},
+                           {{0.5, 0.25, 3}, {0, 0, -1}}};
+    for (const Ray<T>& ray : rays) {
+      INFO(hex(ray));
+      const auto expected = reference.closest(ray);
+      const auto hit = scene.intersect(ray);
+      CHECK(hit.has_value() == expected.has_value());
+      if (hit && expected) CHECK(same(*hit, *expected));
+      CHECK(scene.occluded(ray) == expected.has_value());
+      const auto all = scene.all_hits(ray);
+      const auto expected_all = reference.hits(ray);
+      REQUIRE(all.size() == expected_all.size());
+      for (std::size_t i = 0; i < all.size(); ++i) CHECK(same(all[i], expected_all[i]));
+    }
+    // the first ray ends exactly at (0, 0, 0), inside the triangle: the exact kernels hit it
+    if (kernel == Kernel::exact || kernel == Kernel::exact_half_open) {
+      REQUIRE(scene.intersect(rays[0]));
+      CHECK((scene.intersect(rays[0])->t == 1 && scene.intersect(rays[0])->geometry == 0));
+    }
+  }
+}
