@@ -9,7 +9,7 @@ foreach(source IN LISTS raykit_test_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(NOT name MATCHES "^(watertight|mesh)_test$")  # discovered below, with their data fixtures
+  if(NOT name MATCHES "^(watertight|mesh|scene_mesh)_test$")  # discovered below, with their data fixtures
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -102,4 +102,9 @@ if(TARGET raykit::scene)
   find_package(embree 3.13 REQUIRED CONFIG)  # imported targets are per directory
   target_link_libraries(scene_test PRIVATE raykit::scene embree)
   target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
+  # [mesh]: the scene on real meshes (load_mesh), arbitrated by the CGAL oracle; its data comes
+  # from the fixtures of the [watertight] and [mesh] suites above.
+  target_link_libraries(scene_mesh_test PRIVATE raykit::scene raykit::mesh raykit::oracle)
+  catch_discover_tests(scene_mesh_test TEST_PREFIX "scene_mesh_test: "
+    PROPERTIES FIXTURES_REQUIRED "raykit_test_data;raykit_bench_data")
 endif()

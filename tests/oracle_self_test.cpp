@@ -372,6 +372,53 @@ TEMPLATE_TEST_CASE("oracle: triangles against an mpq re-derivation", "[oracle][s
   CHECK(hits > 2000);
 }
 
+// compare_hit_parameters: the exact order of two triangles' first points, against mpq t's
+// (the pairs come from the family above: one ray, two random triangles it hits), and by hand
+// for t's one ulp cannot separate and for a coplanar first point.
+TEMPLATE_TEST_CASE("oracle: compare_hit_parameters orders first points exactly", "[oracle][selftest]", float,
+                   double) {
+  using T = TestType;
+  using raykit::oracle::compare_hit_parameters;
+  std::mt19937_64 random(20240612);
+  int pairs = 0;
+  for (int i = 0; i < 60000 && pairs < 2000; ++i) {
+    const Vec3<T> origin = uniform3<T>(random, -3, 3);
+    const Vec3<T> target = uniform3<T>(random, T(-0.3), T(0.3));
+    const Ray<T> r = ray<T>(origin, target - origin);
+    // two triangles around the target, a vertex sometimes shared
+    const Vec3<T> shared = target + uniform3<T>(random, T(-0.5), T(0.5));
+    const Triangle<T> first{shared, target + uniform3<T>(random, -1, 1), target + uniform3<T>(random, -1, 1)};
+    const Triangle<T> second{i % 3 == 0 ? shared : target + uniform3<T>(random, -1, 1), target + uniform3<T>(random, -1, 1),
+                             target + uniform3<T>(random, -1, 1)};
+    const TriangleReference a = triangle_reference(r, first), b = triangle_reference(r, second);
+    if (!a.hit || !b.hit) {
+      if (!raykit::oracle::intersect(r, first).hit) CHECK_THROWS_AS(compare_hit_parameters(r, first, second), std::invalid_argument);
+      continue;
+    }
+    ++pairs;
+    INFO(hex(r) << " " << hex(first) << " " << hex(second));
+    const int expected = a.t < b.t ? -1 : (a.t > b.t ? 1 : 0);
+    REQUIRE(compare_hit_parameters(r, first, second) == expected);
+    REQUIRE(compare_hit_parameters(r, second, first) == -expected);
+    REQUIRE(compare_hit_parameters(r, first, first) == 0);
+  }
+  CHECK(pairs >= 2000);
+  // t = 4 on the plane z = 1; t = 4 - 0.75 eps on the plane z = 1 + eps (3 - y) / 4 (eps = ulp
+  // of 1): both round to 4, and the exact order is still strict
+  const T eps = std::numeric_limits<T>::epsilon();
+  const Ray<T> down = ray<T>({0, 0, 5}, {0, 0, -1});
+  const Triangle<T> flat = tri<T>({-1, -1, 1}, {3, -1, 1}, {-1, 3, 1});
+  const Triangle<T> tilted = tri<T>({-1, -1, 1 + eps}, {3, -1, 1 + eps}, {-1, 3, 1});
+  REQUIRE(raykit::oracle::intersect(down, flat).t == raykit::oracle::intersect(down, tilted).t);
+  CHECK(compare_hit_parameters(down, flat, tilted) == 1);
+  CHECK(compare_hit_parameters(down, tilted, flat) == -1);
+  // a ray in the plane z = 1 meets `flat` first at x = -1 (t = 1), a crossing triangle at x = 0
+  const Ray<T> along = ray<T>({-2, 0, 1}, {1, 0, 0});
+  const Triangle<T> crossing = tri<T>({0, -1, 0}, {0, 1, 0}, {0, 0, 2});
+  CHECK(compare_hit_parameters(along, flat, crossing) == -1);
+  CHECK(compare_hit_parameters(along, crossing, flat) == 1);
+}
+
 // ---- spheres --------------------------------------------------------------------------------
 
 namespace {

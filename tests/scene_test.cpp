@@ -47,6 +47,7 @@ using raykit::SceneHit;
 using raykit::TriangleMesh;
 using raykit::Vec3;
 using raykit_test::hex;
+using raykit_test::kernel_name;
 using raykit_test::Random;
 
 namespace {
@@ -56,16 +57,6 @@ constexpr Kernel decided_kernels[] = {Kernel::moller_trumbore, Kernel::watertigh
 constexpr Kernel all_kernels[] = {Kernel::moller_trumbore, Kernel::watertight, Kernel::exact,
                                   Kernel::exact_half_open, Kernel::embree_native};
 
-const char* kernel_name(Kernel kernel) {
-  switch (kernel) {
-    case Kernel::moller_trumbore: return "moller_trumbore";
-    case Kernel::watertight: return "watertight";
-    case Kernel::exact: return "exact";
-    case Kernel::exact_half_open: return "exact_half_open";
-    case Kernel::embree_native: return "embree_native";
-  }
-  return "?";
-}
 
 std::size_t rays_per_family() {
   static const std::size_t rays =

@@ -25,6 +25,17 @@
 
 namespace raykit_test {
 
+inline const char* kernel_name(raykit::Kernel kernel) {
+  switch (kernel) {
+    case raykit::Kernel::moller_trumbore: return "moller_trumbore";
+    case raykit::Kernel::watertight: return "watertight";
+    case raykit::Kernel::exact: return "exact";
+    case raykit::Kernel::exact_half_open: return "exact_half_open";
+    case raykit::Kernel::embree_native: return "embree_native";
+  }
+  return "?";
+}
+
 template <class T>
 struct ReferenceHit {
   T t;

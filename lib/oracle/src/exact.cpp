@@ -238,9 +238,10 @@ P2 project_dropping(const V3& p, std::size_t dropped) {
 
 // ---- triangles ------------------------------------------------------------------------------
 
+// exact_t, when given, receives the exact t of the first point of a hit (unchanged on a miss).
 template <class T>
 TriangleAnswer<T> triangle_answer(const RayD& ray, const Vec3<double>& a, const Vec3<double>& b,
-                                  const Vec3<double>& c) {
+                                  const Vec3<double>& c, Fraction* exact_t = nullptr) {
   TriangleAnswer<T> answer;
   if (!detail::finite3(a) || !detail::finite3(b) || !detail::finite3(c)) {
     answer.degenerate = true;
@@ -288,6 +289,7 @@ TriangleAnswer<T> triangle_answer(const RayD& ray, const Vec3<double>& a, const 
     if (!contact.found) return answer;
     answer.hit = true;
     answer.relation = Relation::coplanar;
+    if (exact_t != nullptr) *exact_t = contact.t;
     const NT& w = contact.t.denominator;  // > 0
     answer.t = round_quotient<T>(contact.t.numerator, w);
     answer.t_at_bound = quotient_at_bound(contact.t.numerator, w, ray.tmin, ray.tmax);
@@ -314,6 +316,7 @@ TriangleAnswer<T> triangle_answer(const RayD& ray, const Vec3<double>& a, const 
   if (hit != cgal) disagree(hit);
   if (!hit) return answer;
   answer.hit = true;
+  if (exact_t != nullptr) *exact_t = normalized(t_numerator, normal_dot_dir);
   const int zeros = (su == 0) + (sv == 0) + (sw == 0);
   answer.relation = zeros == 0 ? Relation::interior : (zeros == 1 ? Relation::edge : Relation::vertex);
   answer.t_at_bound = quotient_at_bound(t_numerator, normal_dot_dir, ray.tmin, ray.tmax);
@@ -325,9 +328,19 @@ TriangleAnswer<T> triangle_answer(const RayD& ray, const Vec3<double>& a, const 
 }
 
 template <class T>
-TriangleAnswer<T> triangle_answer(const Ray<T>& ray, const Triangle<T>& triangle) {
+TriangleAnswer<T> triangle_answer(const Ray<T>& ray, const Triangle<T>& triangle, Fraction* exact_t = nullptr) {
   return triangle_answer<T>(widen(ray), convert<double>(triangle.a), convert<double>(triangle.b),
-                            convert<double>(triangle.c));
+                            convert<double>(triangle.c), exact_t);
+}
+
+template <class T>
+int compare_first_points(const Ray<T>& ray, const Triangle<T>& first, const Triangle<T>& second) {
+  Fraction t_first, t_second;
+  if (!triangle_answer(ray, first, &t_first).hit || !triangle_answer(ray, second, &t_second).hit) {
+    throw std::invalid_argument("raykit::oracle::compare_hit_parameters: the ray misses a triangle");
+  }
+  if (less(t_first, t_second)) return -1;
+  return less(t_second, t_first) ? 1 : 0;
 }
 
 template <class T>
@@ -615,6 +628,12 @@ const char* name(Relation relation) noexcept {
 
 TriangleAnswer<float> intersect(const Ray<float>& ray, const Triangle<float>& triangle) {
   return triangle_answer(ray, triangle);
+}
+int compare_hit_parameters(const Ray<float>& ray, const Triangle<float>& first, const Triangle<float>& second) {
+  return compare_first_points(ray, first, second);
+}
+int compare_hit_parameters(const Ray<double>& ray, const Triangle<double>& first, const Triangle<double>& second) {
+  return compare_first_points(ray, first, second);
 }
 TriangleAnswer<double> intersect(const Ray<double>& ray, const Triangle<double>& triangle) {
   return triangle_answer(ray, triangle);

@@ -71,6 +71,13 @@ struct TriangleAnswer {
 TriangleAnswer<float> intersect(const Ray<float>& ray, const Triangle<float>& triangle);
 TriangleAnswer<double> intersect(const Ray<double>& ray, const Triangle<double>& triangle);
 
+// The order along the ray of two triangles' first points (the exact t intersect() rounds):
+// -1 when the first one's exact t is smaller, 0 when they are equal, +1 when it is larger,
+// decided exactly (for a scene's nearest hit between t values that round alike). Both triangles
+// must be hit; std::invalid_argument otherwise.
+int compare_hit_parameters(const Ray<float>& ray, const Triangle<float>& first, const Triangle<float>& second);
+int compare_hit_parameters(const Ray<double>& ray, const Triangle<double>& first, const Triangle<double>& second);
+
 // CGAL's do_intersect alone (Epeck; a degenerate triangle is answered false without asking CGAL).
 bool do_intersect(const Ray<float>& ray, const Triangle<float>& triangle);
 bool do_intersect(const Ray<double>& ray, const Triangle<double>& triangle);
