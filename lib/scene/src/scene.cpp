@@ -89,12 +89,14 @@ enum class Mode { closest, any, all };
 // The upper bound of the caller's parameters still worth visiting after a best hit at t. A
 // competitor that returns t' <= t either has its point o + t' d within pad / 2 of its primitive
 // (then s(t') <= s(t) suffices, embree_space.hpp) or, for the exact methods, has its exact
-// parameter within 2.5 ulp of t': 2^-19 (float) and 2^-48 (double) relative are at least 8 ulp.
+// parameter within 2.5 ulp of t': 2^-19 (float) and 2^-48 (double) relative are at least 8 ulp,
+// and 4 of T's smallest subnormals cover the ulp of a t at or near zero.
 template <class T>
 [[nodiscard]] double search_bound(T t) noexcept {
   constexpr double slack = std::is_same_v<T, float> ? 0x1p-19 : 0x1p-48;
+  constexpr double tiny = 4.0 * std::numeric_limits<T>::denorm_min();
   const double wide = t;
-  return std::nextafter(wide + std::abs(wide) * slack, std::numeric_limits<double>::infinity());
+  return std::nextafter(wide + std::abs(wide) * slack + tiny, std::numeric_limits<double>::infinity());
 }
 
 template <class T>
