@@ -4,12 +4,16 @@ include(Catch)
 # One Catch2 executable per test file; test files mirror headers (tests/triangle_test.cpp
 # for include/raykit/triangle.hpp).
 file(GLOB raykit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# cast_test runs the raykit-cast binary: only with the tools.
+if(NOT RAYKIT_BUILD_TOOLS)
+  list(FILTER raykit_test_sources EXCLUDE REGEX "/cast_test\\.cpp$")
+endif()
 foreach(source IN LISTS raykit_test_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(NOT name STREQUAL "watertight_test")  # discovered at the end, with its data fixture
+  if(NOT name MATCHES "^(watertight|cast)_test$")  # discovered at the end, with data fixtures
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -67,3 +71,25 @@ add_test(NAME watertight.fetch_test_data
 set_tests_properties(watertight.fetch_test_data PROPERTIES FIXTURES_SETUP raykit_test_data)
 catch_discover_tests(watertight_test TEST_PREFIX "watertight_test: "
   PROPERTIES FIXTURES_REQUIRED raykit_test_data)
+
+# lib/image's PNG round trip.
+target_link_libraries(image_test PRIVATE raykit::image)
+
+# raykit-cast, run as a program on small scenes (tests/cast_test.cpp): its PNGs are read back
+# with raykit::image and its --stats with nlohmann-json. The real-mesh case renders the glmark2
+# bunny, fetched by tools/fetch-bench-data.sh into the test-data cache by the fixture below,
+# which always succeeds (loudly when the download is impossible; the case then skips loudly).
+if(RAYKIT_BUILD_TOOLS)
+  find_package(nlohmann_json 3 CONFIG REQUIRED)
+  target_link_libraries(cast_test PRIVATE raykit::image nlohmann_json::nlohmann_json)
+  target_compile_definitions(cast_test PRIVATE
+    RAYKIT_CAST_EXECUTABLE="$<TARGET_FILE:raykit-cast>"
+    RAYKIT_CAST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cast_test_work"
+    RAYKIT_VERSION="${PROJECT_VERSION}")
+  add_dependencies(cast_test raykit-cast)
+  add_test(NAME cast.fetch_bench_data
+    COMMAND bash -c "bash '${PROJECT_SOURCE_DIR}/tools/fetch-bench-data.sh' || echo '*** cast.fetch_bench_data: the glmark2 bunny is unavailable; cast_test will skip its real-mesh case ***' >&2")
+  set_tests_properties(cast.fetch_bench_data PROPERTIES FIXTURES_SETUP raykit_bench_data)
+  catch_discover_tests(cast_test TEST_PREFIX "cast_test: "
+    PROPERTIES FIXTURES_REQUIRED raykit_bench_data)
+endif()

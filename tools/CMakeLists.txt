@@ -1,5 +1,7 @@
-# The example program of the README's first command (issue "cast" replaces it with
-# raykit-cast rendering the demo scene); benchmarks will live in tools/bench.
+# The example program (a few rays against each primitive, printed); raykit-cast, the scanline
+# ray-cast tool that the README's first command (tools/demo.sh) runs on the demo scene;
+# benchmarks in tools/bench.
 add_executable(raykit-example example/raykit_example.cpp)
 target_link_libraries(raykit-example PRIVATE raykit::raykit raykit_warnings)
+add_subdirectory(raykit-cast)
 add_subdirectory(bench)
