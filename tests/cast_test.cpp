@@ -108,6 +108,15 @@ std::string mixed_scene(const fs::path& folder) {
 
 }  // namespace
 
+namespace Catch {
+template <>
+struct StringMaker<raykit::Rgb8> {
+  static std::string convert(raykit::Rgb8 p) {
+    return "(" + std::to_string(p.r) + ", " + std::to_string(p.g) + ", " + std::to_string(p.b) + ")";
+  }
+};
+}  // namespace Catch
+
 TEST_CASE("cast: a sphere's silhouette covers its projected disc", "[cast]") {
   // A sphere of radius r at distance D on the optical axis projects to a disc of angular
   // radius asin(r / D), i.e. of R = tan(asin(r / D)) / tan(fov / 2) * (H / 2) pixels. Counting
@@ -278,7 +287,7 @@ TEST_CASE("cast: per-vertex colours and the UV checker are interpolated with bar
     "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "fov": 50},
     "meshes": [{"file": "triangle.off", "vertex_colors": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
                 "material": {)" + flat + R"(}},
-               {"file": "quad.obj", "transform": {"translate": [0, 0, -10]},
+               {"file": "quad.obj", "transform": {"translate": [4, 0, -10]},
                 "material": {)" + flat + R"(, "color": [1, 1, 1],
                              "checker": {"color": [0, 0, 0], "scale": 2}}}]
   })");
@@ -296,10 +305,10 @@ TEST_CASE("cast: per-vertex colours and the UV checker are interpolated with bar
   CHECK(image.at(100, row).b > 200);
   CHECK(image.at(100, row).r < 150);
 
-  // The quad behind: at distance 15, u, v in [0, 1] over [-1, 1]^2, two squares per unit:
-  // the quadrant of (u, v) = (0.25, 0.75) is black, (0.75, 0.75) white.
+  // The quad, right of the triangle at distance 15: u, v in [0, 1] over its [-1, 1]^2, two
+  // squares per unit: the quadrant of (u, v) = (0.25, 0.75) is black, (0.75, 0.75) white.
   const double quad_pixels = 100.5 / (15 * std::tan(25 * std::acos(-1.0) / 180));
-  const auto column = [&](double x) { return static_cast<std::size_t>(std::lround(100 + x * quad_pixels)); };
+  const auto column = [&](double x) { return static_cast<std::size_t>(std::lround(100 + (4 + x) * quad_pixels)); };
   const auto line = [&](double y) { return static_cast<std::size_t>(std::lround(100 - y * quad_pixels)); };
   CHECK(image.at(column(-0.5), line(0.5)) == raykit::Rgb8{0, 0, 0});      // u 0.25, v 0.75: odd
   CHECK(image.at(column(0.5), line(0.5)) == raykit::Rgb8{255, 255, 255});  // u 0.75, v 0.75: even

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -23,9 +24,9 @@ template <class T>
 Render render(const World<T>& world, const Scene<T>& scene, const Camera& camera,
               const RenderSettings& settings) {
   const std::size_t width = camera.size.width, height = camera.size.height;
-  Render result{Image(width, height, to_srgb8(world.background)),
-                std::vector<PixelHit>(width * height), {}, 0};
-  if (settings.aov != Aov::shaded) result.image = Image(width, height);
+  // A miss shows the background, or black in an AOV.
+  const Rgb8 miss = settings.aov == Aov::shaded ? to_srgb8(world.background) : Rgb8{0, 0, 0};
+  Render result{Image(width, height, miss), std::vector<PixelHit>(width * height), {}, 0};
   std::vector<RenderCounts> row_counts(height);
   // depth: the distances first, the grey levels once the image's range is known.
   std::vector<double> depth(settings.aov == Aov::depth ? width * height : 0,
@@ -54,10 +55,13 @@ Render render(const World<T>& world, const Scene<T>& scene, const Camera& camera
   if (settings.aov == Aov::depth) {
     double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
     for (const double d : depth) {
-      if (d == d) nearest = std::min(nearest, d), farthest = std::max(farthest, d);
+      if (std::isnan(d)) continue;  // a miss
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
     }
     for (std::size_t i = 0; i < depth.size(); ++i) {
-      if (depth[i] == depth[i]) result.image.set(i % width, i / width, depth_grey(depth[i], nearest, farthest));
+      if (std::isnan(depth[i])) continue;
+      result.image.set(i % width, i / width, depth_grey(depth[i], nearest, farthest));
     }
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,6 @@
 #include "shadow_ray.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -49,8 +50,11 @@ Vec3<T> offset_from_plane(const Plane<T>& plane, const Vec3<T>& point, const Vec
   const auto margin = [&plane](const Vec3<T>& x) {
     return 2 * gamma<T>(8) * (dot(abs(plane.normal), abs(x)) + std::abs(plane.d));
   };
-  T step = (std::abs(dot(plane.normal, point) + plane.d) + margin(point)) /
-           dot(plane.normal, plane.normal);
+  // At least the smallest normal number: at a point with zero coordinates on a plane through
+  // the origin the error bound, and so the first step, is zero.
+  T step = std::max((std::abs(dot(plane.normal, point) + plane.d) + margin(point)) /
+                        dot(plane.normal, plane.normal),
+                    std::numeric_limits<T>::min());
   for (int attempt = 0; attempt < 64; ++attempt, step *= 2) {
     const Vec3<T> origin = point + (direction * step) * plane.normal;
     const T value = dot(plane.normal, origin) + plane.d;
