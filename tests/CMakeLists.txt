@@ -13,7 +13,7 @@ foreach(source IN LISTS raykit_test_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(NOT name MATCHES "^(watertight|cast)_test$")  # discovered at the end, with data fixtures
+  if(NOT name MATCHES "^(watertight|mesh|cast)_test$")  # discovered below, with data fixtures
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -72,13 +72,40 @@ set_tests_properties(watertight.fetch_test_data PROPERTIES FIXTURES_SETUP raykit
 catch_discover_tests(watertight_test TEST_PREFIX "watertight_test: "
   PROPERTIES FIXTURES_REQUIRED raykit_test_data)
 
+# include/raykit/eigen.hpp (the only header that includes Eigen).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(eigen_test PRIVATE Eigen3::Eigen)
+add_test(NAME eigen.core_headers_without_eigen
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core_headers_without_eigen.cmake)
+
+# lib/mesh. The test writes OM files with OpenMesh's own writer (OpenMeshCore, whose headers
+# trip GCC 12's -Wmaybe-uninitialized inside OpenMesh's code, as in lib/mesh/CMakeLists.txt),
+# and loads from several threads. Its real meshes come from three fetch scripts run first as
+# fixtures (each succeeds, loudly, when the download is impossible; the test then skips that
+# data with a warning): the CGAL demo meshes (above), the glmark2 bunny, and the
+# assimp-testmodels robustness corpus.
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(mesh_test PRIVATE raykit::mesh OpenMeshCore Threads::Threads)
+target_compile_definitions(mesh_test PRIVATE
+  RAYKIT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_source_files_properties(mesh_test.cpp PROPERTIES COMPILE_OPTIONS
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+add_test(NAME mesh.fetch_bench_data COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fetch-bench-data.sh)
+set_tests_properties(mesh.fetch_bench_data PROPERTIES FIXTURES_SETUP raykit_bench_data)
+add_test(NAME mesh.fetch_mesh_test_data
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fetch-mesh-test-data.sh)
+set_tests_properties(mesh.fetch_mesh_test_data PROPERTIES FIXTURES_SETUP raykit_mesh_test_data)
+catch_discover_tests(mesh_test TEST_PREFIX "mesh_test: "
+  PROPERTIES FIXTURES_REQUIRED "raykit_test_data;raykit_bench_data;raykit_mesh_test_data")
+
 # lib/image's PNG round trip.
 target_link_libraries(image_test PRIVATE raykit::image)
 
 # raykit-cast, run as a program on small scenes (tests/cast_test.cpp): its PNGs are read back
 # with raykit::image and its --stats with nlohmann-json. The real-mesh case renders the glmark2
-# bunny, fetched by tools/fetch-bench-data.sh into the test-data cache by the fixture below,
-# which always succeeds (loudly when the download is impossible; the case then skips loudly).
+# bunny of the fixture mesh.fetch_bench_data (above; the case skips loudly without it).
 if(RAYKIT_BUILD_TOOLS)
   find_package(nlohmann_json 3 CONFIG REQUIRED)
   target_link_libraries(cast_test PRIVATE raykit::image nlohmann_json::nlohmann_json)
@@ -87,9 +114,6 @@ if(RAYKIT_BUILD_TOOLS)
     RAYKIT_CAST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cast_test_work"
     RAYKIT_VERSION="${PROJECT_VERSION}")
   add_dependencies(cast_test raykit-cast)
-  add_test(NAME cast.fetch_bench_data
-    COMMAND bash -c "bash '${PROJECT_SOURCE_DIR}/tools/fetch-bench-data.sh' || echo '*** cast.fetch_bench_data: the glmark2 bunny is unavailable; cast_test will skip its real-mesh case ***' >&2")
-  set_tests_properties(cast.fetch_bench_data PROPERTIES FIXTURES_SETUP raykit_bench_data)
   catch_discover_tests(cast_test TEST_PREFIX "cast_test: "
     PROPERTIES FIXTURES_REQUIRED raykit_bench_data)
 endif()

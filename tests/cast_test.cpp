@@ -426,7 +426,7 @@ TEST_CASE("cast: bad input gets a message and a non-zero status, never a crash",
 
 TEST_CASE("cast: on the bunny, exact is right wherever embree_native differs", "[cast][mesh]") {
   // The 69,666-triangle glmark2 bunny (tools/fetch-bench-data.sh, the ctest fixture
-  // cast.fetch_bench_data). Every pixel where the two kernels disagree is decided by the CGAL
+  // mesh.fetch_bench_data). Every pixel where the two kernels disagree is decided by the CGAL
   // oracle: exact must be right at every one (arbitrate.first_right == compare.differ).
   // RAYKIT_CAST_BUNNY_SIZE (default 200x150) renders it larger.
   std::string cache;
