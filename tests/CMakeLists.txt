@@ -100,6 +100,14 @@ set_tests_properties(mesh.fetch_mesh_test_data PROPERTIES FIXTURES_SETUP raykit_
 catch_discover_tests(mesh_test TEST_PREFIX "mesh_test: "
   PROPERTIES FIXTURES_REQUIRED "raykit_test_data;raykit_bench_data;raykit_mesh_test_data")
 
+# The Embree-accelerated scene (lib/scene) against brute force over the same raykit routines;
+# its Embree error handling (lib/scene/src/embree_device.hpp) is tested directly, with Embree.
+if(TARGET raykit::scene)
+  find_package(embree 3.13 REQUIRED CONFIG)  # imported targets are per directory
+  target_link_libraries(scene_test PRIVATE raykit::scene embree)
+  target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
+endif()
+
 # lib/image's PNG round trip.
 target_link_libraries(image_test PRIVATE raykit::image)
 
