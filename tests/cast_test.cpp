@@ -442,24 +442,43 @@ TEST_CASE("cast: on the bunny, exact is right wherever embree_native differs", "
                          "glmark2-data). The real-mesh raykit-cast case did not run. ***");
     return;
   }
-  const char* size = std::getenv("RAYKIT_CAST_BUNNY_SIZE");
+  const char* size_variable = std::getenv("RAYKIT_CAST_BUNNY_SIZE");
+  const std::string size = size_variable != nullptr && *size_variable != '\0' ? size_variable : "200x150";
   const fs::path folder = work_folder("bunny");
-  for (const char* precision : {"float", "double"}) {
-    const std::string stats_path = (folder / (std::string("stats_") + precision + ".json")).string();
-    const Outcome outcome =
-        cast({bunny.string(), "--size", size != nullptr ? size : "200x150", "--precision", precision, "--kernel", "exact",
-              "--compare", "embree_native", "--arbitrate", "--stats", stats_path, "-o",
-              (folder / (std::string("bunny_") + precision + ".png")).string()});
-    REQUIRE(outcome.status == 0);
-    const nlohmann::json stats = read_json(stats_path);
-    const nlohmann::json& compare = stats["compare"];
-    const nlohmann::json& arbitrate = stats["arbitrate"];
-    WARN(precision << ": exact vs embree_native differ at " << compare["differ"] << " of " << compare["pixels"]
-                   << " pixels (hit/miss " << compare["hit_miss"] << ", primitive " << compare["primitive"]
-                   << "); oracle: exact right " << arbitrate["first_right"] << ", embree_native right "
-                   << arbitrate["second_right"] << ", both wrong " << arbitrate["both_wrong"]);
-    CHECK(stats["triangles"] == 69666);
-    CHECK(stats["eye_hits"] > 0);
-    CHECK(arbitrate["first_right"] == compare["differ"]);
+  // Alone, the kernels rarely disagree (rays within float rounding of an edge). With a small
+  // sphere 10^4 away, Embree's float space (the whole scene's box scaled to ~1) rounds the
+  // bunny's vertices to about 10^-3 of its size, so embree_native gets pixels wrong along
+  // many edges: there the oracle must side with exact and against embree_native.
+  const std::string far_scene = write_file(folder / "far.json", R"({
+    "camera": {"eye": [0.6, 0.4, 4], "look_at": [0, 0, 0], "fov": 40},
+    "meshes": [{"file": )" + nlohmann::json(bunny.string()).dump() + R"(}],
+    "spheres": [{"center": [1e4, 0, 0], "radius": 1}]
+  })");
+  for (const bool far : {false, true}) {
+    for (const char* precision : {"float", "double"}) {
+      const std::string name = std::string(far ? "far_" : "alone_") + precision;
+      const std::string stats_path = (folder / (name + ".json")).string();
+      std::vector<std::string> arguments{"--size", size, "--precision", precision, "--kernel", "exact",
+                                         "--compare", "embree_native", "--arbitrate", "--stats", stats_path,
+                                         "-o", (folder / (name + ".png")).string()};
+      const std::vector<std::string> input =
+          far ? std::vector<std::string>{"--scene", far_scene} : std::vector<std::string>{bunny.string()};
+      arguments.insert(arguments.begin(), input.begin(), input.end());
+      REQUIRE(cast(arguments).status == 0);
+      const nlohmann::json stats = read_json(stats_path);
+      const nlohmann::json& compare = stats["compare"];
+      const nlohmann::json& arbitrate = stats["arbitrate"];
+      WARN(name << ": exact vs embree_native differ at " << compare["differ"] << " of " << compare["pixels"]
+                << " pixels (hit/miss " << compare["hit_miss"] << ", primitive " << compare["primitive"]
+                << "); oracle: exact right " << arbitrate["first_right"] << ", embree_native right "
+                << arbitrate["second_right"] << ", both wrong " << arbitrate["both_wrong"]);
+      CHECK(stats["triangles"] == 69666);
+      CHECK(stats["eye_hits"] > 0);
+      CHECK(arbitrate["first_right"] == compare["differ"]);
+      if (far) {
+        CHECK(compare["differ"] > 0);
+        CHECK(arbitrate["second_right"] < compare["differ"]);
+      }
+    }
   }
 }

@@ -51,7 +51,8 @@ Rgb8 aov_colour(Aov aov, const SceneHit<T>& hit) noexcept {
 Rgb8 depth_grey(double depth, double nearest, double farthest) noexcept {
   const double range = farthest - nearest;
   const double fraction = range > 0 ? (depth - nearest) / range : 0;
-  const auto grey = static_cast<std::uint8_t>(std::lround(255 - 223 * std::clamp(fraction, 0.0, 1.0)));
+  const double level = 255 - 223 * std::clamp(fraction, 0.0, 1.0);
+  const auto grey = static_cast<std::uint8_t>(std::lround(level));
   return {grey, grey, grey};
 }
 

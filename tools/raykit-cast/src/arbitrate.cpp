@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "compare.hpp"
+#include "progress.hpp"
 #include "raykit/oracle.hpp"
 
 namespace raykit::cast {
@@ -155,12 +156,17 @@ class Referee {
 template <class T>
 ArbitrateCounts arbitrate(const World<T>& world, const Camera& camera,
                           const std::vector<PixelHit>& first,
-                          const std::vector<PixelHit>& second) {
+                          const std::vector<PixelHit>& second, bool show_progress) {
   const Referee referee(world, convert<double>(convert<T>(camera.eye)));
+  std::vector<std::size_t> differing;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (difference(first[i], second[i]) != Difference::none) differing.push_back(i);
+  }
+  ProgressBar progress("raykit-cast: arbitrating", differing.size(), "pixels", show_progress);
   ArbitrateCounts counts;
   const std::size_t width = camera.size.width;
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    if (difference(first[i], second[i]) == Difference::none) continue;
+  for (const std::size_t i : differing) {
+    progress.advance();
     const Ray<T> ray = camera.eye_ray<T>(i % width, i / width);
     const Nearest nearest = referee.nearest(
         Ray<double>{convert<double>(ray.origin), convert<double>(ray.dir), ray.tmin, ray.tmax});
@@ -175,8 +181,10 @@ ArbitrateCounts arbitrate(const World<T>& world, const Camera& camera,
 }
 
 template ArbitrateCounts arbitrate(const World<float>&, const Camera&,
-                                   const std::vector<PixelHit>&, const std::vector<PixelHit>&);
+                                   const std::vector<PixelHit>&, const std::vector<PixelHit>&,
+                                   bool);
 template ArbitrateCounts arbitrate(const World<double>&, const Camera&,
-                                   const std::vector<PixelHit>&, const std::vector<PixelHit>&);
+                                   const std::vector<PixelHit>&, const std::vector<PixelHit>&,
+                                   bool);
 
 }  // namespace raykit::cast

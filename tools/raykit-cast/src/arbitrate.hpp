@@ -29,10 +29,11 @@ struct ArbitrateCounts {
 // equals the smallest oracle t. A kernel is right when its answer is a miss for a miss, or one
 // of those primitives. Two primitives whose exact t differ but round to the same double both
 // count as nearest: the oracle offers no exact comparison of two t values (a gap, reported).
-// Runs on one thread: the oracle is called on at most the differing pixels.
+// Runs on one thread (the oracle is called for the differing pixels only), with a progress bar
+// over them when show_progress.
 template <class T>
 [[nodiscard]] ArbitrateCounts arbitrate(const World<T>& world, const Camera& camera,
                                         const std::vector<PixelHit>& first,
-                                        const std::vector<PixelHit>& second);
+                                        const std::vector<PixelHit>& second, bool show_progress);
 
 }  // namespace raykit::cast

@@ -46,13 +46,15 @@ ImageSize parse_size(const std::string& text) {
   long long width = 0, height = 0;
   char times = 0;
   if (!(in >> width >> times >> height) || times != 'x' || !(in >> std::ws).eof()) {
-    throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT such as 800x600, got \"" + text + "\"");
+    throw CLI::ValidationError("--size",
+                               "expected WIDTHxHEIGHT such as 800x600, got \"" + text + "\"");
   }
   if (width <= 0 || height <= 0) {
     throw CLI::ValidationError("--size", "the width and the height must be at least 1, got \"" +
                                              text + "\"");
   }
-  const auto w = static_cast<unsigned long long>(width), h = static_cast<unsigned long long>(height);
+  const auto w = static_cast<unsigned long long>(width);
+  const auto h = static_cast<unsigned long long>(height);
   if (w > max_image_side || h > max_image_side || w * h > max_image_pixels) {
     throw CLI::ValidationError(
         "--size", "\"" + text + "\" is too large: at most " + std::to_string(max_image_side) +
@@ -107,7 +109,7 @@ std::variant<Options, int> parse_command_line(int argc, const char* const* argv)
   long long threads = 0;
 
   app.add_option("meshes", options.meshes, "Mesh files (OBJ, OFF, PLY, STL, OM) to render")
-      ->type_name("MESH...");
+      ->type_name("MESH");
   app.add_option("--scene", scene_text, "Scene file (JSON): meshes, spheres, planes, polygons, "
                                         "lights, camera, background")
       ->type_name("FILE");
@@ -124,24 +126,24 @@ std::variant<Options, int> parse_command_line(int argc, const char* const* argv)
       ->check(CLI::Range(0.01, 179.0))
       ->type_name("DEGREES");
   app.add_option("--kernel", kernel_text, "Intersection kernel (default exact)")
-      ->check(CLI::IsMember(kernels))
+      ->check(CLI::IsMember(kernels).description(""))
       ->type_name(choices(kernels));
   app.add_option("--precision", precision_text, "Scalar type of the geometry and rays "
                                                 "(default float)")
-      ->check(CLI::IsMember(precisions))
+      ->check(CLI::IsMember(precisions).description(""))
       ->type_name("float|double");
   app.add_option("--threads", threads, "Threads (default: all cores); the image is the same "
                                        "for every count")
       ->check(CLI::Range(1LL, static_cast<long long>(max_threads)))
       ->type_name("N");
   app.add_option("--aov", aov_text, "Write a debugging image instead of the shaded one")
-      ->check(CLI::IsMember(aovs))
+      ->check(CLI::IsMember(aovs).description(""))
       ->type_name("depth|normal|id|barycentric");
   app.add_option("--compare", compare_text, "Second kernel on the same eye rays: count the "
                                             "pixels whose hit/miss or primitive differ and "
                                             "write a difference image")
-      ->check(CLI::IsMember(kernels))
-      ->type_name("KERNEL");
+      ->check(CLI::IsMember(kernels).description(""))
+      ->type_name(choices(kernels));
   app.add_option("--diff", diff_text, "Where --compare writes the difference image "
                                       "(default: OUTPUT with .png replaced by .diff.png)")
       ->type_name("FILE");

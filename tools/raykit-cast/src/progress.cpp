@@ -10,8 +10,11 @@ namespace raykit::cast {
 
 bool stderr_is_terminal() noexcept { return isatty(STDERR_FILENO) == 1; }
 
-ProgressBar::ProgressBar(std::string label, std::size_t total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled && total > 0) {}
+ProgressBar::ProgressBar(std::string label, std::size_t total, std::string unit, bool enabled)
+    : label_(std::move(label)),
+      total_(total),
+      unit_(std::move(unit)),
+      enabled_(enabled && total > 0) {}
 
 ProgressBar::~ProgressBar() {
   if (enabled_ && drawn_percent_ >= 0) std::fputc('\n', stderr);
@@ -26,10 +29,10 @@ void ProgressBar::advance() {
   drawn_percent_ = percent;
   constexpr int width = 40;
   const int filled = percent * width / 100;
-  std::fprintf(stderr, "\r%s [%s%s] %3d%% (%zu/%zu rows)", label_.c_str(),
+  std::fprintf(stderr, "\r%s [%s%s] %3d%% (%zu/%zu %s)", label_.c_str(),
                std::string(static_cast<std::size_t>(filled), '#').c_str(),
                std::string(static_cast<std::size_t>(width - filled), '.').c_str(), percent, done,
-               total_);
+               total_, unit_.c_str());
   std::fflush(stderr);
 }
 

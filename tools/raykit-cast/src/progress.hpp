@@ -1,5 +1,5 @@
-// raykit-cast — a progress bar on stderr, advanced once per finished scanline, drawn only when
-// stderr is a terminal (so logs, pipes and ctest see nothing).
+// raykit-cast — a progress bar on stderr, advanced once per finished scanline (or arbitrated
+// pixel), drawn only when stderr is a terminal (so logs, pipes and ctest see nothing).
 #pragma once
 
 #include <atomic>
@@ -13,7 +13,8 @@ namespace raykit::cast {
 
 class ProgressBar {
  public:
-  ProgressBar(std::string label, std::size_t total, bool enabled);
+  // "<label> [#####.....]  50% (300/600 <unit>)"
+  ProgressBar(std::string label, std::size_t total, std::string unit, bool enabled);
   ~ProgressBar();  // ends the line it drew
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -23,6 +24,7 @@ class ProgressBar {
  private:
   std::string label_;
   std::size_t total_;
+  std::string unit_;
   bool enabled_;
   std::atomic<std::size_t> done_{0};
   std::mutex mutex_;

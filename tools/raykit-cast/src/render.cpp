@@ -33,7 +33,7 @@ Render render(const World<T>& world, const Scene<T>& scene, const Camera& camera
                             std::numeric_limits<double>::quiet_NaN());
 
   const auto start = std::chrono::steady_clock::now();
-  ProgressBar progress("raykit-cast: rendering", height, settings.show_progress);
+  ProgressBar progress("raykit-cast: rendering", height, "rows", settings.show_progress);
   for_each_scanline(height, settings.threads, progress, [&](std::size_t y) {
     RenderCounts& counts = row_counts[y];
     for (std::size_t x = 0; x < width; ++x) {
@@ -78,7 +78,7 @@ std::vector<PixelHit> cast_eye_rays(const Scene<T>& scene, const Camera& camera,
                                     const RenderSettings& settings) {
   const std::size_t width = camera.size.width, height = camera.size.height;
   std::vector<PixelHit> hits(width * height);
-  ProgressBar progress("raykit-cast: comparing", height, settings.show_progress);
+  ProgressBar progress("raykit-cast: comparing", height, "rows", settings.show_progress);
   for_each_scanline(height, settings.threads, progress, [&](std::size_t y) {
     for (std::size_t x = 0; x < width; ++x) {
       hits[y * width + x] = pixel_hit(scene.intersect(camera.eye_ray<T>(x, y)));

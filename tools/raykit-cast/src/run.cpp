@@ -95,7 +95,10 @@ int run_in(const Options& options, const SceneDescription& description) {
     report.compare = count_differences(rendered.hits, second);
     report.diff_output = options.diff_output;
     write_png(options.diff_output, difference_image(rendered.image, rendered.hits, second));
-    if (options.arbitrate) report.arbitrate = arbitrate(world, camera, rendered.hits, second);
+    if (options.arbitrate) {
+      report.arbitrate =
+          arbitrate(world, camera, rendered.hits, second, settings.show_progress);
+    }
   }
   std::fputs(summary(report).c_str(), stdout);
   if (options.stats_file) write_stats(*options.stats_file, report);

@@ -47,11 +47,12 @@ Colour shade(const World<T>& world, const Scene<T>& scene, const Ray<T>& ray,
     const double diffuse = material.diffuse * std::max(0.0, n_dot_l);
     const Vec3<double> reflected = (2 * n_dot_l) * n - l;
     const double r_dot_v = std::max(0.0, dot(reflected, to_eye));
-    const double specular =
-        n_dot_l > 0 && material.specular > 0 ? material.specular * std::pow(r_dot_v, material.shininess)
-                                            : 0.0;
-    colour = add_scaled(colour, 1.0, multiply(light.colour, add_scaled({specular, specular, specular},
-                                                                       diffuse, surface.albedo)));
+    const double specular = n_dot_l > 0 && material.specular > 0
+                                ? material.specular * std::pow(r_dot_v, material.shininess)
+                                : 0.0;
+    // k_d C max(0, N.L) + k_s max(0, R.V)^n, the specular part white.
+    const Colour reflectance = add_scaled({specular, specular, specular}, diffuse, surface.albedo);
+    colour = add_scaled(colour, 1.0, multiply(light.colour, reflectance));
   }
   return colour;
 }

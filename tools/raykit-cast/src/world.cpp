@@ -14,15 +14,20 @@ template <class T>
 WorldMesh<T> load_world_mesh(const MeshDescription& description) {
   const TriangleMesh<double> loaded = load_mesh<double>(description.path);
   const Transform& transform = description.transform;
+  // Without a transform the positions and normals stay exactly the file's (rounded to T).
+  const bool transformed = !transform.is_identity();
   WorldMesh<T> world_mesh;
   TriangleMesh<T>& mesh = world_mesh.mesh;
   mesh.triangles = loaded.triangles;
   mesh.positions.reserve(loaded.positions.size());
   for (const Vec3<double>& position : loaded.positions) {
-    mesh.positions.push_back(convert<T>(transform.apply_to_point(position)));
+    mesh.positions.push_back(
+        convert<T>(transformed ? transform.apply_to_point(position) : position));
   }
   for (const Vec3<double>& normal : loaded.normals) {
-    mesh.normals.push_back(convert<T>(normalize(transform.apply_to_normal(normal))));
+    // A zero normal stays zero (the scene then falls back to the geometric normal).
+    const Vec3<double> moved = transformed ? transform.apply_to_normal(normal) : normal;
+    mesh.normals.push_back(convert<T>(transformed && !is_zero(moved) ? normalize(moved) : moved));
   }
   if (mesh.normals.empty()) mesh.normals = area_weighted_vertex_normals(mesh);
   for (const auto& uv : loaded.uvs) {
@@ -43,6 +48,9 @@ WorldMesh<T> load_world_mesh(const MeshDescription& description) {
   return world_mesh;
 }
 
+// The scene file's names for the kinds, indexed by PrimitiveKind.
+const char* const kind_names[] = {"meshes", "spheres", "planes", "polygons"};
+
 }  // namespace
 
 template <class T>
@@ -58,11 +66,18 @@ Scene<T> World<T>::make_scene(Kernel kernel) const {
   for (std::size_t id = 0; id < geometry.size(); ++id) {
     const GeometryRecord& record = geometry[id];
     std::uint32_t added = 0;
-    switch (record.kind) {
-      case PrimitiveKind::triangle: added = scene.add(meshes[record.index].mesh); break;
-      case PrimitiveKind::sphere: added = scene.add(spheres[record.index]); break;
-      case PrimitiveKind::plane: added = scene.add(planes[record.index]); break;
-      case PrimitiveKind::polygon: added = scene.add(polygons[record.index]); break;
+    try {
+      switch (record.kind) {
+        case PrimitiveKind::triangle: added = scene.add(meshes[record.index].mesh); break;
+        case PrimitiveKind::sphere: added = scene.add(spheres[record.index]); break;
+        case PrimitiveKind::plane: added = scene.add(planes[record.index]); break;
+        case PrimitiveKind::polygon: added = scene.add(polygons[record.index]); break;
+      }
+    } catch (const std::invalid_argument& error) {
+      // What the scene refuses after rounding to T (a radius that underflows in float, ...).
+      throw std::runtime_error(kind_names[static_cast<int>(record.kind)] + std::string("[") +
+                               std::to_string(record.index) + "] cannot be added to the scene: " +
+                               error.what());
     }
     if (added != id) throw std::logic_error("raykit::Scene numbered the geometry unexpectedly");
   }
