@@ -38,23 +38,54 @@ bool may_cross(const Ray<double>& ray, const Box& box) {
   return true;
 }
 
-// The candidates of one ray: the oracle's answer per primitive, the nearest kept.
-struct Nearest {
-  double t = std::numeric_limits<double>::infinity();
-  std::vector<PixelHit> primitives;  // every primitive at t
-
-  void offer(bool hit, double hit_t, PixelHit primitive) {
+// The nearest primitives of one ray, from the oracle's answers: those whose t, correctly
+// rounded, is the smallest; among triangles at that t only the exactly nearest ones.
+class Nearest {
+ public:
+  // triangle: the primitive's triangle, or nullptr for another kind.
+  void offer(bool hit, double hit_t, PixelHit primitive, const Triangle<double>* triangle) {
     if (!hit) return;
-    if (hit_t < t) {
-      t = hit_t;
-      primitives.clear();
+    if (hit_t < t_) {
+      t_ = hit_t;
+      candidates_.clear();
     }
-    if (hit_t == t) primitives.push_back(primitive);
+    if (hit_t == t_) candidates_.push_back({primitive, triangle});
   }
+
+  // Equal rounded t does not mean equal t: oracle::compare_hit_parameters orders two triangles'
+  // hits exactly, and the triangles beaten by another one leave the set. (It has no counterpart
+  // for spheres, planes and polygons, which stay.)
+  void keep_exactly_nearest_triangles(const Ray<double>& ray) {
+    const Triangle<double>* nearest = nullptr;
+    for (const Candidate& candidate : candidates_) {
+      if (candidate.triangle == nullptr) continue;
+      if (nearest == nullptr ||
+          oracle::compare_hit_parameters(ray, *candidate.triangle, *nearest) < 0) {
+        nearest = candidate.triangle;
+      }
+    }
+    if (nearest == nullptr) return;
+    const auto beaten = [&](const Candidate& candidate) {
+      return candidate.triangle != nullptr &&
+             oracle::compare_hit_parameters(ray, *candidate.triangle, *nearest) > 0;
+    };
+    candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(), beaten),
+                      candidates_.end());
+  }
+
   [[nodiscard]] bool accepts(PixelHit answer) const {
-    if (primitives.empty()) return !answer.hit();
-    return std::find(primitives.begin(), primitives.end(), answer) != primitives.end();
+    if (candidates_.empty()) return !answer.hit();
+    return std::any_of(candidates_.begin(), candidates_.end(),
+                       [answer](const Candidate& candidate) { return candidate.id == answer; });
   }
+
+ private:
+  struct Candidate {
+    PixelHit id;
+    const Triangle<double>* triangle;
+  };
+  double t_ = std::numeric_limits<double>::infinity();
+  std::vector<Candidate> candidates_;
 };
 
 // The world widened exactly to double, with grown triangle boxes.
@@ -116,21 +147,22 @@ class Referee {
     for (const auto& triangle : triangles_) {
       if (!may_cross(ray, triangle.box)) continue;
       const auto answer = oracle::intersect(ray, triangle.shape);
-      nearest.offer(answer.hit, answer.t, triangle.id);
+      nearest.offer(answer.hit, answer.t, triangle.id, &triangle.shape);
     }
     for (const auto& sphere : spheres_) {
       const auto answer = oracle::intersect(ray, sphere.shape);
-      nearest.offer(answer.hit, answer.t, sphere.id);
+      nearest.offer(answer.hit, answer.t, sphere.id, nullptr);
     }
     for (const auto& plane : planes_) {
       const auto answer = oracle::intersect(ray, plane.shape);
-      nearest.offer(answer.hit, answer.t, plane.id);
+      nearest.offer(answer.hit, answer.t, plane.id, nullptr);
     }
     for (const auto& polygon : polygons_) {
       const PolygonView<double> view{polygon.shape.data(), polygon.shape.size()};
       const auto answer = oracle::intersect(ray, view);
-      nearest.offer(answer.hit, answer.t, polygon.id);
+      nearest.offer(answer.hit, answer.t, polygon.id, nullptr);
     }
+    nearest.keep_exactly_nearest_triangles(ray);
     return nearest;
   }
 

@@ -26,9 +26,10 @@ struct ArbitrateCounts {
 // the exact value correctly rounded to double. Triangles are first filtered by their bounding
 // boxes, grown by far more than the slab test's rounding so no hit is ever filtered out.
 // The right answer: a miss when no primitive is hit; else every primitive whose oracle t
-// equals the smallest oracle t. A kernel is right when its answer is a miss for a miss, or one
-// of those primitives. Two primitives whose exact t differ but round to the same double both
-// count as nearest: the oracle offers no exact comparison of two t values (a gap, reported).
+// equals the smallest oracle t, except triangles that another triangle beats exactly
+// (oracle::compare_hit_parameters). A kernel is right when its answer is a miss for a miss, or
+// one of those primitives. A sphere, plane or polygon whose t rounds like another primitive's
+// stays among the nearest: the oracle orders only two triangles' hits exactly.
 // Runs on one thread (the oracle is called for the differing pixels only), with a progress bar
 // over them when show_progress.
 template <class T>
