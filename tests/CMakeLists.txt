@@ -4,12 +4,17 @@ include(Catch)
 # One Catch2 executable per test file; test files mirror headers (tests/triangle_test.cpp
 # for include/raykit/triangle.hpp).
 file(GLOB raykit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# cast_test runs the raykit-cast binary: only with the tools.
+if(NOT RAYKIT_BUILD_TOOLS)
+  list(FILTER raykit_test_sources EXCLUDE REGEX "/cast_test\\.cpp$")
+endif()
 foreach(source IN LISTS raykit_test_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  if(NOT name MATCHES "^(watertight|mesh|scene_mesh)_test$")  # discovered below, with their data fixtures
+  # discovered below, with their data fixtures
+  if(NOT name MATCHES "^(watertight|mesh|scene_mesh|cast)_test$")
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -107,4 +112,22 @@ if(TARGET raykit::scene)
   target_link_libraries(scene_mesh_test PRIVATE raykit::scene raykit::mesh raykit::oracle)
   catch_discover_tests(scene_mesh_test TEST_PREFIX "scene_mesh_test: "
     PROPERTIES FIXTURES_REQUIRED "raykit_test_data;raykit_bench_data")
+endif()
+
+# lib/image's PNG round trip.
+target_link_libraries(image_test PRIVATE raykit::image)
+
+# raykit-cast, run as a program on small scenes (tests/cast_test.cpp): its PNGs are read back
+# with raykit::image and its --stats with nlohmann-json. The real-mesh case renders the glmark2
+# bunny of the fixture mesh.fetch_bench_data (above; the case skips loudly without it).
+if(RAYKIT_BUILD_TOOLS)
+  find_package(nlohmann_json 3 CONFIG REQUIRED)
+  target_link_libraries(cast_test PRIVATE raykit::image nlohmann_json::nlohmann_json)
+  target_compile_definitions(cast_test PRIVATE
+    RAYKIT_CAST_EXECUTABLE="$<TARGET_FILE:raykit-cast>"
+    RAYKIT_CAST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cast_test_work"
+    RAYKIT_VERSION="${PROJECT_VERSION}")
+  add_dependencies(cast_test raykit-cast)
+  catch_discover_tests(cast_test TEST_PREFIX "cast_test: "
+    PROPERTIES FIXTURES_REQUIRED raykit_bench_data)
 endif()
