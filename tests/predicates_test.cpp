@@ -66,6 +66,15 @@ int ref_plane_parameter(const V& a, const V& b, const V& c, const V& o, const V&
   const Q3 n = normalq(a, b, c);
   return sgn(dotq(n, sub(q(a), q(o))) - rational(t) * dotq(n, q(d)));
 }
+// sign(t1 - t2) of the two plane parameters t_i = n_i . (a_i - o) / (n_i . d), divided out in
+// rationals (0 when a plane is parallel to the ray)
+int ref_plane_parameters(const V& o, const V& d, const V& a1, const V& b1, const V& c1, const V& a2, const V& b2,
+                         const V& c2) {
+  const Q3 n1 = normalq(a1, b1, c1), n2 = normalq(a2, b2, c2);
+  const mpq_class d1 = dotq(n1, q(d)), d2 = dotq(n2, q(d));
+  if (d1 == 0 || d2 == 0) return 0;
+  return sgn(mpq_class(dotq(n1, sub(q(a1), q(o))) / d1) - mpq_class(dotq(n2, sub(q(a2), q(o))) / d2));
+}
 int ref_orient2d(const Vec2<double>& a, const Vec2<double>& b, const Vec2<double>& c) {
   const mpq_class ax = rational(a.x), ay = rational(a.y);
   return sgn((rational(b.x) - ax) * (rational(c.y) - ay) - (rational(c.x) - ax) * (rational(b.y) - ay));
@@ -256,6 +265,16 @@ void run_family(Inputs& in, int mode, Tally& tally) {
   EXPECT_SIGN(tally, ea::plane_parameter_compare(a, b, c, o, d, t), ref_plane_parameter(a, b, c, o, d, t),
               "plane_parameter_compare " << where << " t=" << t);
   {
+    // A second triangle through the point p of the first one's plane: the ray aimed at p crosses
+    // both planes at the same t (exactly in mode 1, within an ulp's nudge in mode 2).
+    const V b2 = mode == 0 ? in.point_near(a) : in.dyadic_point(8, in.exponent());
+    const V c2 = mode == 0 ? in.point_near(a) : in.dyadic_point(8, in.exponent());
+    const V a2 = maybe_nudge(p);
+    EXPECT_SIGN(tally, ea::plane_parameters_compare(o, d, a, b, c, a2, b2, c2),
+                ref_plane_parameters(o, d, a, b, c, a2, b2, c2),
+                "plane_parameters_compare " << where << " a2=" << hex(a2) << " b2=" << hex(b2) << " c2=" << hex(c2));
+  }
+  {
     const ea::EdgeSigns signs = ea::ray_triangle_edge_signs(o, d, a, b, c);
     EXPECT_SIGN(tally, signs.u, ref_ray_edge(o, d, b, c), "edge u " << where);
     EXPECT_SIGN(tally, signs.v, ref_ray_edge(o, d, c, a), "edge v " << where);
@@ -398,6 +417,10 @@ TEST_CASE("every predicate is exact for extreme finite inputs such as subnormals
     EXPECT_SIGN(tally, ea::ray_edge_sign(s(o), s(d), s(a), s(b)), ref_ray_edge(s(o), s(d), s(a), s(b)),
                 "scaled edge, scaled d");
     EXPECT_SIGN(tally, ea::orient3d(s(a), s(b), s(o), s(p)), ref_orient3d(s(a), s(b), s(o), s(p)), "scaled orient3d");
+    // two triangles through p (one with the edge ab): both planes are crossed at t = 1 exactly
+    const V c1 = unit.dyadic_point(8, 0), b2 = unit.dyadic_point(8, 0), c2 = unit.dyadic_point(8, 0);
+    EXPECT_SIGN(tally, ea::plane_parameters_compare(s(o), s(d), s(a), s(b), s(c1), s(p), s(b2), s(c2)),
+                ref_plane_parameters(s(o), s(d), s(a), s(b), s(c1), s(p), s(b2), s(c2)), "scaled plane parameters");
   }
   INFO(tally.cases << " signs, " << tally.zeros << " zeros; unbounded stage runs: " << ea::statistics().unbounded);
   CHECK(tally.disagreements == 0);

@@ -6,7 +6,9 @@
 //     kernel's closest hit (hit/miss or triangle) differs from exact's, and on a sample of the
 //     rays where all agree, the CGAL oracle decides the truth (the nearest triangle by exact t,
 //     oracle::compare_hit_parameters, ties to the smaller index), and exact is right on every
-//     arbitrated ray; a table gives each kernel's disagreements with exact and who was right;
+//     arbitrated ray (also where another triangle's t rounds to the nearest's: exact orders
+//     close hits by their exact parameters); a table gives each kernel's disagreements with exact
+//     and who was right;
 //   - watertightness through the whole Embree path: rays from points inside and outside the
 //     closed meshes (classified by the oracle), aimed exactly at vertices, at points of edges
 //     and of triangles (tests/support/closed_meshes.hpp), and in random directions: no ray from
@@ -262,13 +264,14 @@ void primary_rays(const std::string& name, const TriangleMesh<T>& mesh) {
           << std::setw(6) << t.rounding_ties << "\n";
   }
   table << "  exact: wrong on " << exact_wrong << " of " << arbitrated << " arbitrated rays (asserted 0), "
-        << exact_rounding_ties << " rounding ties. differ: closest triangle or hit/miss not exact's; "
+        << exact_rounding_ties << " rounding ties (asserted 0). differ: closest triangle or hit/miss not exact's; "
            "kernel right / exact right: only that one right (the rest of differ: both right, at "
            "exactly equal t); ties: a triangle whose exact t is larger than the nearest's but "
-           "rounds to the same t (the header's rule then takes the smaller index)";
+           "rounds to the same t (the fast kernels order hits by rounded t; exact orders them exactly)";
   WARN(table.str());
   for (const std::string& example : examples) UNSCOPED_INFO(example);
   CHECK(exact_wrong == 0);
+  CHECK(exact_rounding_ties == 0);
   CHECK(sampled > 0);
   CHECK(pixel_hits * 8 > pixels);  // the camera sees the mesh
 }

@@ -662,6 +662,46 @@ TEMPLATE_TEST_CASE("scene: ties go to the smaller geometry, then the smaller pri
   }
 }
 
+TEMPLATE_TEST_CASE("scene: exact kernels order hits whose t round equal by their exact parameters", "[unit][special]", float, double) {
+  using T = TestType;
+  // Triangle 0 tilts from z = 1 down to z = 1 - e (the ray crosses it at t = 4 + e / 4, half an
+  // ulp of 4), triangle 1 lies in z = 1 (t = 4): both t round to 4, and the rule by rounded t
+  // and index would take 0. Exact order takes 1; the fast kernels keep the rounded order.
+  const T e = std::numeric_limits<T>::epsilon() * 8;
+  TriangleMesh<T> pair;
+  pair.positions = {{-1, -1, 1}, {3, -1, 1}, {-1, 3, 1 - e}, {-1, 3, 1}};
+  pair.triangles = {{0, 1, 2}, {0, 1, 3}};
+  const Ray<T> ray{{0, 0, 5}, {0, 0, -1}};
+  for (const Kernel kernel : {Kernel::exact, Kernel::exact_half_open}) {
+    INFO("kernel " << kernel_name(kernel));
+    Scene<T> scene(kernel);
+    scene.add(pair);
+    scene.commit();
+    const auto hit = scene.intersect(ray);
+    REQUIRE(hit);
+    CHECK(hit->primitive == 1);
+    CHECK(hit->t == 4);
+    // all_hits keeps the documented order: by t as returned, then index
+    const auto all = scene.all_hits(ray);
+    REQUIRE(all.size() == 2);
+    CHECK(all[0].primitive == 0);
+    // a sphere ending at z = 1 exactly ties with triangle 1 at t = 4: the smaller geometry wins
+    Scene<T> with_sphere(kernel);
+    const std::uint32_t sphere = with_sphere.add(raykit::Sphere<T>{{0, 0, 0}, 1});
+    with_sphere.add(pair);
+    with_sphere.commit();
+    const auto first = with_sphere.intersect(ray);
+    REQUIRE(first);
+    CHECK((first->geometry == sphere && first->t == 4));
+  }
+  Scene<T> fast(Kernel::watertight);
+  fast.add(pair);
+  fast.commit();
+  const auto rounded = fast.intersect(ray);
+  REQUIRE(rounded);
+  CHECK(rounded->t == 4);
+}
+
 TEMPLATE_TEST_CASE("scene: invalid rays miss", "[unit][special]", float, double) {
   using T = TestType;
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();

@@ -41,6 +41,7 @@ struct ReferenceHit {
   T t;
   std::uint32_t geometry, primitive;
   T b0, b1, b2;
+  const raykit::Triangle<T>* triangle = nullptr;  // a mesh hit's triangle
 };
 
 template <class T>
@@ -81,12 +82,20 @@ class ReferenceScene {
     return next_id_++;
   }
 
+  // The header's closest hit. Exact kernels: the triangles the ray crosses (not coplanar) are
+  // ordered by their exact parameters (compare_hit_parameters on every pair, no shortcut), ties
+  // to the smaller id; their first competes with every other hit by (t, geometry, primitive).
   std::optional<ReferenceHit<T>> closest(const raykit::Ray<T>& ray) const {
-    std::optional<ReferenceHit<T>> best;
+    std::optional<ReferenceHit<T>> best, best_crossing;
     const auto offer = [&](const ReferenceHit<T>& hit) {
-      if (!best || reference_order(hit, *best)) best = hit;
+      if (exact() && hit.triangle != nullptr && raykit::classify(ray, *hit.triangle) != raykit::TriangleRelation::coplanar) {
+        if (!best_crossing || exactly_before(ray, hit, *best_crossing)) best_crossing = hit;
+      } else if (!best || reference_order(hit, *best)) {
+        best = hit;
+      }
     };
     visit(ray, offer, false);
+    if (best_crossing && (!best || reference_order(*best_crossing, *best))) return best_crossing;
     return best;
   }
 
@@ -180,6 +189,11 @@ class ReferenceScene {
   }
 
   bool exact() const { return kernel_ == raykit::Kernel::exact || kernel_ == raykit::Kernel::exact_half_open; }
+  static bool exactly_before(const raykit::Ray<T>& ray, const ReferenceHit<T>& a, const ReferenceHit<T>& b) {
+    const int order = raykit::compare_hit_parameters(ray, *a.triangle, *b.triangle);
+    if (order != 0) return order < 0;
+    return std::tie(a.geometry, a.primitive) < std::tie(b.geometry, b.primitive);
+  }
 
   std::optional<raykit::TriangleHit<T>> triangle_hit(const raykit::Ray<T>& ray, const raykit::Triangle<T>& tri) const {
     switch (kernel_) {
@@ -200,7 +214,9 @@ class ReferenceScene {
   template <class Offer>
   void visit(const raykit::Ray<T>& ray, const Offer& offer, bool crossings) const {
     for (const MeshTriangle& tri : triangles_) {
-      if (const auto hit = triangle_hit(ray, tri.triangle)) offer({hit->t, tri.geometry, tri.index, hit->b0, hit->b1, hit->b2});
+      if (const auto hit = triangle_hit(ray, tri.triangle)) {
+        offer({hit->t, tri.geometry, tri.index, hit->b0, hit->b1, hit->b2, &tri.triangle});
+      }
     }
     for (const auto& sphere : spheres_) {
       const auto hit = sphere_hit(ray, sphere.shape);

@@ -54,7 +54,9 @@
 #include <cfloat>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <type_traits>
+#include <vector>
 
 #include "raykit/exact/error_free.hpp"
 #include "raykit/exact/unbounded_double.hpp"
@@ -426,6 +428,31 @@ template <std::size_t N, class C>
 template <std::size_t N, class C>
 [[nodiscard]] Expansion<2 * N, C> operator*(double x, const Expansion<N, C>& e) noexcept {
   return e * Expansion<1, C>(x);
+}
+
+// The exact sign of p q - r s, or nothing when an input or a product may be inexact (see the
+// top of this file). For factors of degree 3 the product's static capacity 2 M N would be tens of
+// thousands of components (hundreds of KB on the stack), so the two products and their
+// difference live in heap buffers sized by the factors' actual lengths instead; this is the
+// rare exact stage of a degree-6 predicate, where an allocation costs nothing that matters.
+template <std::size_t M, std::size_t N, class C>
+[[nodiscard]] std::optional<int> product_difference_sign(const Expansion<M, C>& p, const Expansion<N, C>& q,
+                                                         const Expansion<M, C>& r, const Expansion<N, C>& s) {
+  bool inexact = !(p.is_exact() && q.is_exact() && r.is_exact() && s.is_exact());
+  const auto multiply = [&inexact](const auto& e, const auto& f) {
+    const std::size_t room = 2 * e.size() * f.size();
+    std::vector<C> result(room), spare(room), term(2 * (e.size() > f.size() ? e.size() : f.size()));
+    result.resize(detail::multiply_expansions(e.data(), e.size(), f.data(), f.size(), result.data(),
+                                              spare.data(), term.data(), inexact));
+    return result;
+  };
+  const std::vector<C> pq = multiply(p, q), rs = multiply(r, s);
+  std::vector<C> difference(pq.size() + rs.size());
+  const std::size_t length =
+      detail::sum_expansions(pq.data(), pq.size(), rs.data(), rs.size(), true, difference.data());
+  for (std::size_t i = 0; i < length; ++i) inexact = inexact || !detail::is_finite_component(difference[i]);
+  if (inexact) return std::nullopt;
+  return length == 0 ? 0 : detail::component_sign(difference[length - 1]);
 }
 
 }  // namespace raykit::exact_arithmetic

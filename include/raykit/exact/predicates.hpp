@@ -11,6 +11,8 @@
 //   normal_dot_sign(a, b, c, v)               sign(((b - a) x (c - a)) . v)
 //   normal_component_sign(a, b, c, axis)      sign(((b - a) x (c - a))[axis])
 //   plane_parameter_compare(a, b, c, o, d, t) sign(n . (a - o) - t (n . d)), n = (b-a) x (c-a)
+//   plane_parameters_compare(o, d, a1, b1, c1, a2, b2, c2)
+//                                             sign(t1 - t2), t_i = n_i . (a_i - o) / (n_i . d)
 //   orient2d(a, b, c)                         sign((b - a) x (c - a)), 2-D
 //   sphere (f = o - center, A = d.d, b = f.d, C = f.f - r r):
 //   sphere_origin_side(o, center, r)          sign(C): -1 inside, 0 on, +1 outside
@@ -28,7 +30,9 @@
 // discriminant, degree 4, |b b| + |A C| <= 75 max|x|^4 -- the bound used for expansion.hpp's
 // double-expansion range 2^-216 <= |x| <= 2^250 for every nonzero input. Outside it sign_of
 // switches to unbounded-exponent components by itself, so every predicate is exact for every
-// finite input (predicates_test checks subnormals and 2^480 against GMP).
+// finite input (predicates_test checks subnormals and 2^480 against GMP). The exception is
+// plane_parameters_compare, degree 6: its filters are the same, and its exact stage sizes its
+// buffers at run time and checks the same inexactness flags, so it too is exact everywhere.
 //
 // Cost (2-core Xeon, g++ -O2, random rays against small triangles): ray_triangle_edge_signs
 // about 27 ns (raykit::intersect with moller_trumbore: about 40 ns), no sign undecided by its
@@ -43,6 +47,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "raykit/exact/sign.hpp"
 #include "raykit/projection.hpp"
@@ -97,6 +102,16 @@ struct PlaneParameterCompare {
                   const Vec3<V>& d, const S& t) const {
     const auto n = TriangleNormal{}(a, b, c);
     return dot(n, a - o) - t * dot(n, d);
+  }
+};
+// (t1 - t2) (n1 . d) (n2 . d) = n1 . (a1 - o) (n2 . d) - n2 . (a2 - o) (n1 . d): the difference
+// of two plane parameters without dividing (degree 6).
+struct PlaneParameterDifference {
+  template <class P, class V>
+  auto operator()(const Vec3<P>& o, const Vec3<V>& d, const Vec3<P>& a1, const Vec3<P>& b1, const Vec3<P>& c1,
+                  const Vec3<P>& a2, const Vec3<P>& b2, const Vec3<P>& c2) const {
+    return PlaneNumerator{}(a1, b1, c1, o) * NormalDot{}(a2, b2, c2, d) -
+           PlaneNumerator{}(a2, b2, c2, o) * NormalDot{}(a1, b1, c1, d);
   }
 };
 // (b - a) x (c - a) in 2-D (twice the signed area of abc)
@@ -194,6 +209,45 @@ struct PlaneValueAt {
                                                  const Vec3<double>& o, const Vec3<double>& d,
                                                  double t) noexcept {
   return sign_of(polynomials::PlaneParameterCompare{}, a, b, c, o, d, t);
+}
+namespace detail {
+// The exact stage of plane_parameters_compare over components C: the four degree-3 factors are
+// plain expansions, their products are formed by product_difference_sign (expansion.hpp), whose
+// buffers are sized at run time (static capacities for degree 6 would not fit a stack).
+template <class C>
+[[nodiscard]] std::optional<int> plane_parameter_difference_exact_sign(
+    const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& a1, const Vec3<double>& b1,
+    const Vec3<double>& c1, const Vec3<double>& a2, const Vec3<double>& b2, const Vec3<double>& c2) {
+  using Exact = Expansion<1, C>;
+  const auto O = lift<Exact>(o), D = lift<Exact>(d);
+  const auto A1 = lift<Exact>(a1), B1 = lift<Exact>(b1), C1 = lift<Exact>(c1);
+  const auto A2 = lift<Exact>(a2), B2 = lift<Exact>(b2), C2 = lift<Exact>(c2);
+  return product_difference_sign(polynomials::PlaneNumerator{}(A1, B1, C1, O), polynomials::NormalDot{}(A2, B2, C2, D),
+                                 polynomials::PlaneNumerator{}(A2, B2, C2, O), polynomials::NormalDot{}(A1, B1, C1, D));
+}
+}  // namespace detail
+
+// The exact order of the parameters at which the line o + t d crosses the planes of triangles
+// a1 b1 c1 and a2 b2 c2: sign(t1 - t2). It orders two hits that round to the same t (or nearly);
+// for a ray parallel to either plane (n_i . d == 0, a degenerate triangle included) there is no
+// such parameter and the answer is 0. Not noexcept: the rare exact stage allocates.
+[[nodiscard]] inline int plane_parameters_compare(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& a1,
+                                                  const Vec3<double>& b1, const Vec3<double>& c1,
+                                                  const Vec3<double>& a2, const Vec3<double>& b2,
+                                                  const Vec3<double>& c2) {
+  // sign(t1 - t2) = sign(difference) sign(n1 . d) sign(n2 . d)
+  const int denominator_signs = normal_dot_sign(a1, b1, c1, d) * normal_dot_sign(a2, b2, c2, d);
+  if (denominator_signs == 0) return 0;
+  if (const auto sign = filtered_sign_of(polynomials::PlaneParameterDifference{}, o, d, a1, b1, c1, a2, b2, c2)) {
+    return *sign * denominator_signs;
+  }
+  detail::count_exact();
+  if (const auto sign = detail::plane_parameter_difference_exact_sign<double>(o, d, a1, b1, c1, a2, b2, c2)) {
+    return *sign * denominator_signs;
+  }
+  detail::count_unbounded();
+  return *detail::plane_parameter_difference_exact_sign<UnboundedDouble>(o, d, a1, b1, c1, a2, b2, c2) *
+         denominator_signs;
 }
 [[nodiscard]] inline int orient2d(const Vec2<double>& a, const Vec2<double>& b,
                                   const Vec2<double>& c) noexcept {

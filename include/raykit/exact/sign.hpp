@@ -31,6 +31,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 
 #include "raykit/exact/double_double.hpp"
@@ -100,6 +101,23 @@ template <class Number, class Scalar>
 
 }  // namespace detail
 
+// sign_of's two filter stages alone: the sign when Filtered or FilteredDoubleDouble certifies it,
+// nothing otherwise (for predicates whose exact stage is not a plain polynomial evaluation).
+template <class Polynomial, class... Inputs>
+[[nodiscard]] std::optional<int> filtered_sign_of(const Polynomial& polynomial, const Inputs&... inputs) noexcept {
+  const Filtered approximate = polynomial(detail::lift<Filtered>(inputs)...);
+  if (const auto sign = approximate.certain_sign()) {
+    detail::count_filtered();
+    return sign;
+  }
+  const FilteredDoubleDouble compensated = polynomial(detail::lift<FilteredDoubleDouble>(inputs)...);
+  if (const auto sign = compensated.certain_sign()) {
+    detail::count_filtered();
+    return sign;
+  }
+  return std::nullopt;
+}
+
 // Evaluates polynomial(inputs...) with every input lifted to Filtered; if the bound decides the
 // sign, returns it; otherwise tries FilteredDoubleDouble (a double-double evaluation with its
 // own proven bound, which decides nearly degenerate cases at a fraction of the exact cost);
@@ -108,16 +126,7 @@ template <class Number, class Scalar>
 // filters count as filtered, the expansion stages as exact.
 template <class Polynomial, class... Inputs>
 [[nodiscard]] int sign_of(const Polynomial& polynomial, const Inputs&... inputs) noexcept {
-  const Filtered approximate = polynomial(detail::lift<Filtered>(inputs)...);
-  if (const auto sign = approximate.certain_sign()) {
-    detail::count_filtered();
-    return *sign;
-  }
-  const FilteredDoubleDouble compensated = polynomial(detail::lift<FilteredDoubleDouble>(inputs)...);
-  if (const auto sign = compensated.certain_sign()) {
-    detail::count_filtered();
-    return *sign;
-  }
+  if (const auto sign = filtered_sign_of(polynomial, inputs...)) return *sign;
   detail::count_exact();
   const auto exact = polynomial(detail::lift<Expansion<1>>(inputs)...);
   if (exact.is_exact()) return exact.sign();

@@ -87,13 +87,15 @@ template <class T>
 enum class Mode { closest, any, all };
 
 // The upper bound of the caller's parameters still worth visiting after a best hit at t. A
-// competitor that returns t' <= t either has its point o + t' d within pad / 2 of its primitive
-// (then s(t') <= s(t) suffices, embree_space.hpp) or, for the exact methods, has its exact
-// parameter within 2.5 ulp of t': 2^-19 (float) and 2^-48 (double) relative are at least 8 ulp,
-// and 4 of T's smallest subnormals cover the ulp of a t at or near zero.
+// competitor that can still win returns t' <= t, or, for the exact methods' triangles, t' within
+// compare_exact_hits' window of t (8 ulp, triangle.hpp). It either has its point o + t' d within
+// pad / 2 of its primitive (then s(t') <= s(t + window) suffices, embree_space.hpp) or, for the
+// exact methods, has its exact parameter within 2.5 ulp of t': 2^-17 (float) and 2^-46 (double)
+// relative are at least 32 ulp, more than the window, those 2.5 ulp and the 8 ulp of margin
+// the bound had before the window; 4 of T's smallest subnormals cover the ulp of a t near zero.
 template <class T>
 [[nodiscard]] double search_bound(T t) noexcept {
-  constexpr double slack = std::is_same_v<T, float> ? 0x1p-19 : 0x1p-48;
+  constexpr double slack = std::is_same_v<T, float> ? 0x1p-17 : 0x1p-46;
   constexpr double tiny = 4.0 * std::numeric_limits<T>::denorm_min();
   const double wide = t;
   return std::nextafter(wide + std::abs(wide) * slack + tiny, std::numeric_limits<double>::infinity());
@@ -106,11 +108,16 @@ struct QueryContext : RTCIntersectContext {
     rtcInitIntersectContext(this);
   }
 
-  // Records a hit; true when it changed the answer (a new best, the first hit, any hit for
-  // all_hits).
-  bool offer(const Candidate<T>& candidate) noexcept {
+  // Records a hit (`triangle`: the triangle it is on, for a mesh hit); true when it changed the
+  // answer (a new best, the first hit, any hit for all_hits).
+  bool offer(const Candidate<T>& candidate, const Triangle<T>* triangle = nullptr) noexcept {
     switch (mode) {
       case Mode::closest:
+        if (triangle != nullptr && orders_exactly && crosses_plane(*triangle)) {
+          if (best_crossing && !crossing_precedes(candidate, *triangle, *best_crossing)) return false;
+          best_crossing = CrossingHit{candidate, *triangle};
+          return true;
+        }
         if (best && !precedes(candidate, *best)) return false;
         best = candidate;
         return true;
@@ -129,14 +136,51 @@ struct QueryContext : RTCIntersectContext {
   }
   [[nodiscard]] bool done() const noexcept { return mode == Mode::any && found; }
 
+  // The closest hit so far: the earlier, by (t, geometry, primitive), of best_crossing and best.
+  [[nodiscard]] std::optional<Candidate<T>> closest() const noexcept {
+    if (!best_crossing) return best;
+    if (!best || precedes(best_crossing->candidate, *best)) return best_crossing->candidate;
+    return best;
+  }
+
   const Ray<T>& ray;
   Kernel kernel;
   Mode mode;
   EmbreeRay embree;
+  // Closest hits of the exact kernels. Their t are accurate, not exactly ordered: two triangles'
+  // t may round equal, or even in the wrong order, when their exact parameters differ. So the
+  // triangles the ray crosses (not coplanar) keep their own best, in the exact order of their
+  // parameters (compare_exact_hits, triangle.hpp) with ties to the smaller (geometry, primitive);
+  // every other hit (other kernels, other kinds, coplanar triangle hits) goes to `best`, by
+  // (t, geometry, primitive). Both are minima under total orders, so the answer does not depend
+  // on the order Embree visits the primitives in.
+  struct CrossingHit {
+    Candidate<T> candidate;
+    Triangle<T> triangle;
+  };
+  const bool orders_exactly = kernel == Kernel::exact || kernel == Kernel::exact_half_open;
+  std::optional<CrossingHit> best_crossing;
   std::optional<Candidate<T>> best;
   bool found = false;
   std::vector<Candidate<T>> hits;
   bool out_of_memory = false;
+
+ private:
+  [[nodiscard]] bool crosses_plane(const Triangle<T>& triangle) const noexcept {
+    return exact_arithmetic::normal_dot_sign(convert<double>(triangle.a), convert<double>(triangle.b),
+                                             convert<double>(triangle.c), convert<double>(ray.dir)) != 0;
+  }
+  [[nodiscard]] bool crossing_precedes(const Candidate<T>& candidate, const Triangle<T>& triangle,
+                                       const CrossingHit& other) noexcept {
+    int order = 0;
+    try {
+      order = compare_exact_hits(ray, candidate.t, triangle, other.candidate.t, other.triangle);
+    } catch (const std::bad_alloc&) {
+      out_of_memory = true;  // rethrown after the query: never through Embree's C frames
+    }
+    if (order != 0) return order < 0;
+    return std::tie(candidate.geometry, candidate.primitive) < std::tie(other.candidate.geometry, other.candidate.primitive);
+  }
 };
 
 template <class T>
@@ -151,16 +195,17 @@ template <class T>
 bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T>& context) noexcept {
   const Ray<T>& ray = context.ray;
   bool changed = false;
-  const auto offer = [&](T t, std::uint32_t index, T b0, T b1, T b2) {
-    changed = context.offer(Candidate<T>{t, geometry.id, index, b0, b1, b2}) || changed;
+  const auto offer = [&](T t, std::uint32_t index, T b0, T b1, T b2, const Triangle<T>* triangle = nullptr) {
+    changed = context.offer(Candidate<T>{t, geometry.id, index, b0, b1, b2}, triangle) || changed;
   };
   if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
     const std::size_t begin = std::size_t{primitive} * triangles_per_cluster;
     const std::size_t end = std::min(begin + triangles_per_cluster, mesh->order.size());
     for (std::size_t slot = begin; slot < end && !context.done(); ++slot) {
       const std::uint32_t index = mesh->order[slot];
-      const auto hit = triangle_hit(context.kernel, ray, triangle_of(mesh->mesh, index));
-      if (hit) offer(hit->t, index, hit->b0, hit->b1, hit->b2);
+      const Triangle<T> triangle = triangle_of(mesh->mesh, index);
+      const auto hit = triangle_hit(context.kernel, ray, triangle);
+      if (hit) offer(hit->t, index, hit->b0, hit->b1, hit->b2, &triangle);
     }
   } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
     if (context.mode == Mode::all) {
@@ -190,8 +235,8 @@ void bounds_callback(const RTCBoundsFunctionArguments* args) {
 // After a changed answer: shrink Embree's tfar (closest), or stop the traversal (any).
 template <class T>
 void steer(QueryContext<T>& context, float& tfar) noexcept {
-  if (context.mode == Mode::closest && context.best) {
-    tfar = std::min(tfar, context.embree.far_parameter(search_bound(context.best->t)));
+  if (context.mode == Mode::closest && context.closest()) {
+    tfar = std::min(tfar, context.embree.far_parameter(search_bound(context.closest()->t)));
   } else if (context.done()) {
     tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
   }
@@ -489,7 +534,9 @@ struct Scene<T>::Impl {
     ray.dir_z = embree.dir.z;
     ray.tnear = 0;
     ray.tfar = embree.tfar;
-    if (context.best) ray.tfar = std::min(ray.tfar, embree.far_parameter(scene_detail::search_bound(context.best->t)));
+    if (const auto closest = context.closest()) {
+      ray.tfar = std::min(ray.tfar, embree.far_parameter(scene_detail::search_bound(closest->t)));
+    }
     ray.mask = ~0u;
     ray.time = 0;
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -517,8 +564,9 @@ struct Scene<T>::Impl {
     if (!is_valid(ray)) return std::nullopt;
     Context context(ray, kernel, scene_detail::Mode::closest);
     trace(context);
-    if (!context.best) return std::nullopt;
-    return scene_detail::make_hit(*geometries[context.best->geometry], *context.best, ray);
+    const auto closest = context.closest();
+    if (!closest) return std::nullopt;
+    return scene_detail::make_hit(*geometries[closest->geometry], *closest, ray);
   }
 
   [[nodiscard]] bool occluded(const Ray<T>& ray) const {

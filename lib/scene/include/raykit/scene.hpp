@@ -30,6 +30,13 @@
 // Choices made here (DESIGN.md is silent on them):
 //   - Ties: equal t goes to the smaller (geometry, primitive), in every query, whatever order
 //     Embree visits the primitives in.
+//   - Closest hit with exact and exact_half_open: the exact methods' t are within an ulp of the
+//     correctly rounded exact value, so two triangles' t can round equal (or even swap) when
+//     their exact parameters differ. Triangle hits the ray crosses (not coplanar) are therefore
+//     ordered by their exact parameters (raykit::compare_exact_hits, exact ties to the smaller
+//     (geometry, primitive)); the first of them then competes with every other hit (spheres,
+//     planes, polygons, coplanar triangle hits) by (t, geometry, primitive). all_hits stays
+//     sorted by the returned t. The fast kernels order by their rounded t.
 //   - all_hits: each primitive's hits in [tmin, tmax]; a sphere crossed twice gives both roots
 //     (the first hit and, when it enters the ball, the entering hit of the reversed ray
 //     o + t' (-d), t' in [-tmax, -tmin], i.e. the exit, decided by the same routine); a tangent
