@@ -31,6 +31,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "closest_hit.hpp"
 #include "clusters.hpp"
 #include "embree_device.hpp"
 #include "embree_space.hpp"
@@ -70,29 +71,15 @@ struct Geometry {
 static_assert(static_cast<int>(PrimitiveKind::triangle) == 0 && static_cast<int>(PrimitiveKind::sphere) == 1 &&
               static_cast<int>(PrimitiveKind::plane) == 2 && static_cast<int>(PrimitiveKind::polygon) == 3);
 
-// A hit before its normals are computed.
-template <class T>
-struct Candidate {
-  T t;
-  std::uint32_t geometry, primitive;
-  T b0, b1, b2;
-};
-
-// The order of the header: by t, then (geometry, primitive).
-template <class T>
-[[nodiscard]] bool precedes(const Candidate<T>& a, const Candidate<T>& b) noexcept {
-  return std::tie(a.t, a.geometry, a.primitive) < std::tie(b.t, b.geometry, b.primitive);
-}
-
 enum class Mode { closest, any, all };
 
 // The upper bound of the caller's parameters still worth visiting after a best hit at t. A
 // competitor that can still win returns t' <= t, or, for the exact methods' triangles, t' within
-// compare_exact_hits' window of t (8 ulp, triangle.hpp). It either has its point o + t' d within
-// pad / 2 of its primitive (then s(t') <= s(t + window) suffices, embree_space.hpp) or, for the
-// exact methods, has its exact parameter within 2.5 ulp of t': 2^-17 (float) and 2^-46 (double)
-// relative are at least 32 ulp, more than the window, those 2.5 ulp and the 8 ulp of margin
-// the bound had before the window; 4 of T's smallest subnormals cover the ulp of a t near zero.
+// the near window of t (16 ulp, closest_hit.hpp). It either has its point o + t' d within pad / 2
+// of its primitive (then s(t') <= s(t + window) suffices, embree_space.hpp) or, for the exact
+// methods, has its exact parameter within 2.5 ulp of t': 2^-17 (float) and 2^-46 (double)
+// relative are at least 32 ulp, more than the window, those 2.5 ulp and the 8 ulp of margin the
+// bound had before the window; 4 of T's smallest subnormals cover the ulp of a t near zero.
 template <class T>
 [[nodiscard]] double search_bound(T t) noexcept {
   constexpr double slack = std::is_same_v<T, float> ? 0x1p-17 : 0x1p-46;
@@ -104,7 +91,8 @@ template <class T>
 template <class T>
 struct QueryContext : RTCIntersectContext {
   QueryContext(const Ray<T>& ray_, Kernel kernel_, Mode mode_) noexcept
-      : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_) {
+      : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_),
+        closest(ray_, kernel_ == Kernel::exact || kernel_ == Kernel::exact_half_open) {
     rtcInitIntersectContext(this);
   }
 
@@ -113,14 +101,12 @@ struct QueryContext : RTCIntersectContext {
   bool offer(const Candidate<T>& candidate, const Triangle<T>* triangle = nullptr) noexcept {
     switch (mode) {
       case Mode::closest:
-        if (triangle != nullptr && orders_exactly && crosses_plane(*triangle)) {
-          if (best_crossing && !crossing_precedes(candidate, *triangle, *best_crossing)) return false;
-          best_crossing = CrossingHit{candidate, *triangle};
-          return true;
+        try {
+          return closest.offer(candidate, triangle);
+        } catch (const std::bad_alloc&) {
+          out_of_memory = true;  // rethrown after the query: never through Embree's C frames
+          return false;
         }
-        if (best && !precedes(candidate, *best)) return false;
-        best = candidate;
-        return true;
       case Mode::any:
         found = true;
         return true;
@@ -136,51 +122,15 @@ struct QueryContext : RTCIntersectContext {
   }
   [[nodiscard]] bool done() const noexcept { return mode == Mode::any && found; }
 
-  // The closest hit so far: the earlier, by (t, geometry, primitive), of best_crossing and best.
-  [[nodiscard]] std::optional<Candidate<T>> closest() const noexcept {
-    if (!best_crossing) return best;
-    if (!best || precedes(best_crossing->candidate, *best)) return best_crossing->candidate;
-    return best;
-  }
-
   const Ray<T>& ray;
   Kernel kernel;
   Mode mode;
   EmbreeRay embree;
-  // Closest hits of the exact kernels. Their t are accurate, not exactly ordered: two triangles'
-  // t may round equal, or even in the wrong order, when their exact parameters differ. So the
-  // triangles the ray crosses (not coplanar) keep their own best, in the exact order of their
-  // parameters (compare_exact_hits, triangle.hpp) with ties to the smaller (geometry, primitive);
-  // every other hit (other kernels, other kinds, coplanar triangle hits) goes to `best`, by
-  // (t, geometry, primitive). Both are minima under total orders, so the answer does not depend
-  // on the order Embree visits the primitives in.
-  struct CrossingHit {
-    Candidate<T> candidate;
-    Triangle<T> triangle;
-  };
-  const bool orders_exactly = kernel == Kernel::exact || kernel == Kernel::exact_half_open;
-  std::optional<CrossingHit> best_crossing;
-  std::optional<Candidate<T>> best;
+  ClosestHit<T> closest;  // the closest mode's answer (closest_hit.hpp)
   bool found = false;
   std::vector<Candidate<T>> hits;
   bool out_of_memory = false;
 
- private:
-  [[nodiscard]] bool crosses_plane(const Triangle<T>& triangle) const noexcept {
-    return exact_arithmetic::normal_dot_sign(convert<double>(triangle.a), convert<double>(triangle.b),
-                                             convert<double>(triangle.c), convert<double>(ray.dir)) != 0;
-  }
-  [[nodiscard]] bool crossing_precedes(const Candidate<T>& candidate, const Triangle<T>& triangle,
-                                       const CrossingHit& other) noexcept {
-    int order = 0;
-    try {
-      order = compare_exact_hits(ray, candidate.t, triangle, other.candidate.t, other.triangle);
-    } catch (const std::bad_alloc&) {
-      out_of_memory = true;  // rethrown after the query: never through Embree's C frames
-    }
-    if (order != 0) return order < 0;
-    return std::tie(candidate.geometry, candidate.primitive) < std::tie(other.candidate.geometry, other.candidate.primitive);
-  }
 };
 
 template <class T>
@@ -235,8 +185,8 @@ void bounds_callback(const RTCBoundsFunctionArguments* args) {
 // After a changed answer: shrink Embree's tfar (closest), or stop the traversal (any).
 template <class T>
 void steer(QueryContext<T>& context, float& tfar) noexcept {
-  if (context.mode == Mode::closest && context.closest()) {
-    tfar = std::min(tfar, context.embree.far_parameter(search_bound(context.closest()->t)));
+  if (context.mode == Mode::closest && context.closest.plain()) {
+    tfar = std::min(tfar, context.embree.far_parameter(search_bound(context.closest.plain()->t)));
   } else if (context.done()) {
     tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
   }
@@ -534,7 +484,7 @@ struct Scene<T>::Impl {
     ray.dir_z = embree.dir.z;
     ray.tnear = 0;
     ray.tfar = embree.tfar;
-    if (const auto closest = context.closest()) {
+    if (const auto& closest = context.closest.plain()) {
       ray.tfar = std::min(ray.tfar, embree.far_parameter(scene_detail::search_bound(closest->t)));
     }
     ray.mask = ~0u;
@@ -564,7 +514,7 @@ struct Scene<T>::Impl {
     if (!is_valid(ray)) return std::nullopt;
     Context context(ray, kernel, scene_detail::Mode::closest);
     trace(context);
-    const auto closest = context.closest();
+    const auto closest = context.closest.answer();
     if (!closest) return std::nullopt;
     return scene_detail::make_hit(*geometries[closest->geometry], *closest, ray);
   }
