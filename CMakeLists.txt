@@ -38,7 +38,7 @@ install(EXPORT raykitTargets NAMESPACE raykit:: DESTINATION ${raykit_cmake_dir} 
 configure_package_config_file(cmake/raykitConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/raykitConfig.cmake INSTALL_DESTINATION ${raykit_cmake_dir})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/raykitConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/raykitConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/raykitConfigVersion.cmake DESTINATION ${raykit_cmake_dir}
   COMPONENT raykit)
@@ -57,13 +57,22 @@ endif()
 if(RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS OR RAYKIT_BUILD_FUZZ)
   add_subdirectory(lib/oracle)
 endif()
-# The compiled parts (lib/README.md), each its own target; tests and tools need them.
+# The compiled parts (lib/README.md), each its own target; tests and tools need them. Each is
+# installed with the package in the export set raykitLibsTargets (raykit::mesh, raykit::scene,
+# raykit::image), which raykitConfig.cmake loads when their private dependencies are found.
+function(raykit_install_part target include_dir)
+  install(TARGETS ${target} EXPORT raykitLibsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT raykit)
+  install(DIRECTORY ${include_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT raykit)
+endfunction()
 if(RAYKIT_BUILD_LIBS OR RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS)
   foreach(part mesh scene image)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${part}/CMakeLists.txt)
       add_subdirectory(lib/${part})
     endif()
   endforeach()
+  if(TARGET raykit_mesh OR TARGET raykit_scene OR TARGET raykit_image)
+    install(EXPORT raykitLibsTargets NAMESPACE raykit:: DESTINATION ${raykit_cmake_dir} COMPONENT raykit)
+  endif()
 endif()
 if(RAYKIT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -50,6 +50,19 @@ foreach(way find_package add_subdirectory fetchcontent)
 endforeach()
 set_tests_properties(package.find_package PROPERTIES
   FIXTURES_REQUIRED raykit_installed)
+# The installed compiled parts (find_package(raykit COMPONENTS mesh scene image)).
+if(TARGET raykit::mesh AND TARGET raykit::scene AND TARGET raykit::image)
+  add_test(NAME package.find_package_libs
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+            ${CMAKE_CURRENT_SOURCE_DIR}/package/find_package_libs ${package_dir}/find_package_libs
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DCMAKE_PREFIX_PATH=${package_dir}/prefix
+                            -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                            # the static libraries' own flags (a sanitizer build needs its runtime)
+                            "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            --test-command consumer)
+  set_tests_properties(package.find_package_libs PROPERTIES FIXTURES_REQUIRED raykit_installed)
+endif()
 
 # The exact-arithmetic tests compare with GMP rationals (libgmp-dev's gmpxx), an exact reference
 # independent of raykit's expansion arithmetic. Nothing in include/ uses GMP.

@@ -6,6 +6,9 @@ pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 
 add_library(raykit_image STATIC src/image.cpp)
 add_library(raykit::image ALIAS raykit_image)
-target_include_directories(raykit_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(raykit_image PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(raykit_image PUBLIC cxx_std_17)
-target_link_libraries(raykit_image PRIVATE PkgConfig::stb raykit_warnings)
+target_link_libraries(raykit_image PRIVATE PkgConfig::stb $<BUILD_INTERFACE:raykit_warnings>)
+set_target_properties(raykit_image PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME image)
+raykit_install_part(raykit_image ${CMAKE_CURRENT_SOURCE_DIR}/include)
