@@ -57,9 +57,13 @@ endif()
 if(RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS OR RAYKIT_BUILD_FUZZ)
   add_subdirectory(lib/oracle)
 endif()
-# The compiled parts (lib/README.md), each its own target; tests and tools need them.
+# The compiled parts (lib/README.md), each its own target; tests and tools need them. A consumer
+# may name fewer parts in RAYKIT_LIB_PARTS (python/ takes mesh and scene: no stb for image).
+if(NOT DEFINED RAYKIT_LIB_PARTS)
+  set(RAYKIT_LIB_PARTS mesh scene image)
+endif()
 if(RAYKIT_BUILD_LIBS OR RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS)
-  foreach(part mesh scene image)
+  foreach(part ${RAYKIT_LIB_PARTS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${part}/CMakeLists.txt)
       add_subdirectory(lib/${part})
     endif()

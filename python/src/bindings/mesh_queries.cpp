@@ -1,0 +1,167 @@
+// raykit Python bindings — the queries of raykit.Mesh on numpy batches (see mesh_queries.hpp).
+#include "mesh_queries.hpp"
+
+#include <nanobind/stl/tuple.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "arrays.hpp"
+#include "raykit/scene.hpp"
+
+namespace raykit_python {
+
+namespace {
+
+using raykit::Kernel;
+using raykit::Ray;
+using raykit::Scene;
+
+using InFaces = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+constexpr std::size_t kernel_count = 5;  // the enumerators of raykit::Kernel
+
+// The direction of contains()'s parity rays: any fixed direction is exact (exact_half_open
+// breaks every tie by one symbolic perturbation), a non-axis one just meets fewer ties on
+// axis-aligned models. Small integers, so tests can aim points at vertices and edges exactly.
+template <class T>
+constexpr raykit::Vec3<T> parity_direction{3, 5, 7};
+
+template <class T>
+class MeshQueries {
+ public:
+  MeshQueries(const InRows<T>& vertices, const InFaces& faces) {
+    mesh_.positions.resize(vertices.shape(0));
+    for (std::size_t i = 0; i < vertices.shape(0); ++i) {
+      mesh_.positions[i] = {vertices(i, 0), vertices(i, 1), vertices(i, 2)};
+    }
+    mesh_.triangles.resize(faces.shape(0));
+    for (std::size_t i = 0; i < faces.shape(0); ++i) mesh_.triangles[i] = {faces(i, 0), faces(i, 1), faces(i, 2)};
+    // Scene::add validates (index range, finite positions): fail here, not at the first query.
+    static_cast<void>(scene(Kernel::exact));
+  }
+
+  // Closest hit per ray: t (inf on a miss), triangle (-1), barycentrics (NaN).
+  void intersect(const RayArrays<T>& rays, Kernel kernel, OutValues<T> t, OutValues<std::int64_t> triangle,
+                 OutRows<T> barycentric) const {
+    require_length(t, rays.count(), "t");
+    require_length(triangle, rays.count(), "triangle");
+    require_length(barycentric, rays.count(), "barycentric");
+    const Scene<T>& queried = scene(kernel);
+    parallel_for_each(rays.count(), [&](std::size_t i) {
+      const auto hit = queried.intersect(rays[i]);
+      constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+      t(i) = hit ? hit->t : std::numeric_limits<T>::infinity();
+      triangle(i) = hit ? static_cast<std::int64_t>(hit->primitive) : -1;
+      barycentric(i, 0) = hit ? hit->b0 : nan;
+      barycentric(i, 1) = hit ? hit->b1 : nan;
+      barycentric(i, 2) = hit ? hit->b2 : nan;
+    });
+  }
+
+  void occluded(const RayArrays<T>& rays, Kernel kernel, OutValues<bool> out) const {
+    require_length(out, rays.count(), "occluded");
+    const Scene<T>& queried = scene(kernel);
+    parallel_for_each(rays.count(), [&](std::size_t i) { out(i) = queried.occluded(rays[i]); });
+  }
+
+  // Every hit of every ray as flat arrays (ray index, t, triangle), by ray then t.
+  nb::tuple all_hits(const RayArrays<T>& rays, Kernel kernel) const {
+    const Scene<T>& queried = scene(kernel);
+    std::vector<std::vector<raykit::SceneHit<T>>> per_ray(rays.count());
+    parallel_for_each(rays.count(), [&](std::size_t i) { per_ray[i] = queried.all_hits(rays[i]); });
+    std::size_t total = 0;
+    for (const auto& hits : per_ray) total += hits.size();
+    std::vector<std::int64_t> ray_index, triangle;
+    std::vector<T> t;
+    ray_index.reserve(total);
+    triangle.reserve(total);
+    t.reserve(total);
+    for (std::size_t i = 0; i < per_ray.size(); ++i) {
+      for (const auto& hit : per_ray[i]) {
+        ray_index.push_back(static_cast<std::int64_t>(i));
+        t.push_back(hit.t);
+        triangle.push_back(static_cast<std::int64_t>(hit.primitive));
+      }
+    }
+    return nb::make_tuple(to_numpy(std::move(ray_index)), to_numpy(std::move(t)), to_numpy(std::move(triangle)));
+  }
+
+  // Points on the closed surface, decided exactly: the exact kernel's hit of the
+  // zero-length ray [0, 0] at the point.
+  void on_surface(const InRows<T>& points, OutValues<bool> out) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    require_length(out, points.shape(0), "on_surface");
+    const Scene<T>& exact = scene(Kernel::exact);
+    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = is_on_surface(exact, rows[i]); });
+  }
+
+  // Inside or on the surface of a closed mesh: on the surface (as on_surface), else an odd
+  // number of exact_half_open crossings along the ray from the point in parity_direction.
+  void contains(const InRows<T>& points, OutValues<bool> out) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    require_length(out, points.shape(0), "contains");
+    const Scene<T>& exact = scene(Kernel::exact);
+    const Scene<T>& half_open = scene(Kernel::exact_half_open);
+    parallel_for_each(points.shape(0), [&](std::size_t i) {
+      const raykit::Vec3<T> point = rows[i];
+      out(i) = is_on_surface(exact, point) ||
+               half_open.all_hits(Ray<T>{point, parity_direction<T>, 0, std::numeric_limits<T>::infinity()}).size() % 2 == 1;
+    });
+  }
+
+ private:
+  static bool is_on_surface(const Scene<T>& exact, const raykit::Vec3<T>& point) {
+    return exact.occluded(Ray<T>{point, parity_direction<T>, 0, 0});
+  }
+
+  // The scene of a kernel, built on first use. Building runs without the GIL (a BVH of a big
+  // mesh takes a while) under the mutex; the mutex is never held while taking the GIL.
+  const Scene<T>& scene(Kernel kernel) const {
+    const auto slot = static_cast<std::size_t>(kernel);
+    if (slot >= kernel_count) throw std::invalid_argument("raykit: unknown kernel");
+    nb::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> lock(build_mutex_);
+    if (!scenes_[slot]) {
+      auto built = std::make_unique<Scene<T>>(kernel);
+      built->add(mesh_);
+      built->commit();
+      scenes_[slot] = std::move(built);
+    }
+    return *scenes_[slot];
+  }
+
+  raykit::TriangleMesh<T> mesh_;
+  mutable std::array<std::unique_ptr<Scene<T>>, kernel_count> scenes_;
+  mutable std::mutex build_mutex_;
+};
+
+}  // namespace
+
+template <class T>
+void bind_mesh_queries(nb::module_& module, const char* suffix) {
+  using Queries = MeshQueries<T>;
+  const std::string suffix_name(suffix);
+  nb::class_<RayArrays<T>>(module, ("Rays" + suffix_name).c_str())
+      .def(nb::init<InRows<T>, InRows<T>, InValues<T>, InValues<T>>(), nb::arg("origins").noconvert(),
+           nb::arg("directions").noconvert(), nb::arg("tmin").noconvert(), nb::arg("tmax").noconvert())
+      .def_prop_ro("count", &RayArrays<T>::count);
+  nb::class_<Queries>(module, ("Mesh" + suffix_name).c_str())
+      .def(nb::init<const InRows<T>&, const InFaces&>(), nb::arg("vertices").noconvert(), nb::arg("faces").noconvert())
+      .def("intersect", &Queries::intersect, nb::arg("rays"), nb::arg("kernel"), nb::arg("t").noconvert(),
+           nb::arg("triangle").noconvert(), nb::arg("barycentric").noconvert())
+      .def("occluded", &Queries::occluded, nb::arg("rays"), nb::arg("kernel"), nb::arg("out").noconvert())
+      .def("all_hits", &Queries::all_hits, nb::arg("rays"), nb::arg("kernel"))
+      .def("on_surface", &Queries::on_surface, nb::arg("points").noconvert(), nb::arg("out").noconvert())
+      .def("contains", &Queries::contains, nb::arg("points").noconvert(), nb::arg("out").noconvert());
+}
+
+template void bind_mesh_queries<float>(nb::module_&, const char*);
+template void bind_mesh_queries<double>(nb::module_&, const char*);
+
+}  // namespace raykit_python
