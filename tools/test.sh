@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds raykit and runs the whole test suite with ctest.
+# Installs the dependencies, builds raykit and runs the whole test suite with ctest, then the
+# Python package's pytest suite (tools/python-test.sh).
 #   bash tools/test.sh              the suite, RelWithDebInfo, in ./build
 #   bash tools/test.sh --sanitize   the same suite built with AddressSanitizer and
 #                                   UndefinedBehaviorSanitizer (-fno-sanitize-recover=all: any
@@ -17,3 +18,8 @@ else
   bash "$root/tools/build.sh"
 fi
 ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure --parallel "$(nproc)"
+# The Python package (python/, pytest) after the C++ suite; not under the sanitizers (the
+# extension module would need the ASan runtime preloaded into the interpreter).
+if [ "${1:-}" != "--sanitize" ]; then
+  bash "$root/tools/python-test.sh"
+fi
