@@ -99,17 +99,23 @@ def subject(request):
     return name, mesh, model, Arbiter(mesh.vertices, mesh.faces)
 
 
-@pytest.mark.parametrize("path", ["ray_triangle", "embree"])
-def test_intersect_disagreements_are_raykit_right(subject, path):
+def case(subject, path, query):
+    """(mesh name, raykit mesh, trimesh's intersector of that path, arbiter, number of cases)."""
     name, mesh, model, arbiter = subject
     paths = trimesh_paths()
     if path not in paths:
         pytest.skip(f"*** trimesh's {path} path is not available (embreex not installed) ***")
-    count = MESHES[name][2 if path == "ray_triangle" else 3][0]
+    counts = MESHES[name][2 if path == "ray_triangle" else 3]
+    return name, mesh, paths[path](model), arbiter, counts[0 if query == "intersect" else 1]
+
+
+@pytest.mark.parametrize("path", ["ray_triangle", "embree"])
+def test_intersect_disagreements_are_raykit_right(subject, path):
+    name, mesh, intersector, arbiter, count = case(subject, path, "intersect")
     rng = np.random.default_rng(11)
     origins, directions = hard_rays(mesh, rng, count)
     hits = mesh.intersect(origins, directions, kernel="exact")
-    theirs = trimesh_first_hits(paths[path](model), origins, directions)
+    theirs = trimesh_first_hits(intersector, origins, directions)
     disagree = np.flatnonzero(hits.triangle != theirs)
     raykit_right = trimesh_right = 0
     wrong, tie_gap, trimesh_wrong = [], [], [0, 0, 0]
@@ -140,15 +146,11 @@ def test_intersect_disagreements_are_raykit_right(subject, path):
 
 @pytest.mark.parametrize("path", ["ray_triangle", "embree"])
 def test_contains_disagreements_are_raykit_right(subject, path):
-    name, mesh, model, arbiter = subject
-    paths = trimesh_paths()
-    if path not in paths:
-        pytest.skip(f"*** trimesh's {path} path is not available (embreex not installed) ***")
-    count = MESHES[name][2 if path == "ray_triangle" else 3][1]
+    name, mesh, intersector, arbiter, count = case(subject, path, "contains")
     rng = np.random.default_rng(12)
     points = hard_points(mesh, rng, count)
     mine = mesh.contains(points)
-    theirs = paths[path](model).contains_points(points.astype(np.float64))
+    theirs = intersector.contains_points(points.astype(np.float64))
     disagree = np.flatnonzero(mine != theirs)
     raykit_right = trimesh_right = 0
     wrong = []
