@@ -2,6 +2,7 @@
 float32 and float64; broadcasting, bounds, zero-copy views, threads."""
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -167,3 +168,20 @@ def test_concurrent_queries_from_threads_agree():
     expected = mesh.intersect(origins, directions, kernel="exact").triangle
     for name in (2, 3, 7, 8):  # the exact kernels, each run twice at once
         assert np.array_equal(results[name], expected)
+
+
+def test_batches_release_the_gil():
+    mesh = raykit.Mesh(*icosphere(4))
+    origins, directions = random_rays(np.random.default_rng(8), 400000, np.float64)
+    rays = mesh._rays(origins, directions, 0.0, np.inf)
+    worker = threading.Thread(target=mesh._core.all_hits, args=(rays, raykit._raykit.Kernel.exact_half_open))
+    # With the GIL held through the batch this loop would stall for the whole batch.
+    start = previous = time.perf_counter()
+    longest_stall = 0.0
+    worker.start()
+    while worker.is_alive():
+        now = time.perf_counter()
+        longest_stall, previous = max(longest_stall, now - previous), now
+    worker.join()
+    duration = time.perf_counter() - start
+    assert duration > 0.2 and longest_stall < duration / 4, (longest_stall, duration)
