@@ -36,6 +36,8 @@ template <class T>
 using InRows = nb::ndarray<const T, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 template <class T>
 using InValues = nb::ndarray<const T, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
+// A mesh's triangles: three vertex indices a row.
+using InFaces = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 template <class T>
 using OutRows = nb::ndarray<T, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 template <class T>

@@ -23,7 +23,6 @@ using raykit::Kernel;
 using raykit::Ray;
 using raykit::Scene;
 
-using InFaces = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 constexpr std::size_t kernel_count = 5;  // the enumerators of raykit::Kernel
 
 // The direction of contains()'s parity rays: any fixed direction is exact (exact_half_open

@@ -18,7 +18,6 @@
 namespace raykit_python {
 namespace {
 
-using InFaces = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 using InIndices = nb::ndarray<const std::uint32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
 
 // The candidate triangles of a mesh, index-checked (a bad index is a ValueError, not a crash).
