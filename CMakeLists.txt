@@ -57,15 +57,20 @@ endif()
 if(RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS OR RAYKIT_BUILD_FUZZ)
   add_subdirectory(lib/oracle)
 endif()
-# The compiled parts (lib/README.md), each its own target; tests and tools need them. Each is
-# installed with the package in the export set raykitLibsTargets (raykit::mesh, raykit::scene,
-# raykit::image), which raykitConfig.cmake loads when their private dependencies are found.
+# The compiled parts (lib/README.md), each its own target; tests and tools need them. A consumer
+# may name fewer parts in RAYKIT_LIB_PARTS (python/ takes mesh and scene: no stb for image).
+# Each is installed with the package in the export set raykitLibsTargets (raykit::mesh,
+# raykit::scene, raykit::image), which raykitConfig.cmake loads when their private
+# dependencies are found.
+if(NOT DEFINED RAYKIT_LIB_PARTS)
+  set(RAYKIT_LIB_PARTS mesh scene image)
+endif()
 function(raykit_install_part target include_dir)
   install(TARGETS ${target} EXPORT raykitLibsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT raykit)
   install(DIRECTORY ${include_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT raykit)
 endfunction()
 if(RAYKIT_BUILD_LIBS OR RAYKIT_BUILD_TESTS OR RAYKIT_BUILD_TOOLS)
-  foreach(part mesh scene image)
+  foreach(part ${RAYKIT_LIB_PARTS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${part}/CMakeLists.txt)
       add_subdirectory(lib/${part})
     endif()
