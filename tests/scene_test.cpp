@@ -702,6 +702,48 @@ TEMPLATE_TEST_CASE("scene: exact kernels order hits whose t round equal by their
   CHECK(rounded->t == 4);
 }
 
+TEMPLATE_TEST_CASE("scene: subnormal inputs are exact on every thread", "[unit][special]", float, double) {
+  using T = TestType;
+  // Embree's BVH build leaves flush-to-zero and denormals-are-zero set in its TBB worker threads;
+  // a batch query then runs on them. The point o = (-denorm_min, 1, 1) (a ray with tmin = tmax
+  // = 0) lies just off the plane x = 0 of the grid: a miss, unless the subnormal is read as 0.
+  // 20,000 triangles so that the build runs in parallel.
+  TriangleMesh<T> grid;
+  constexpr std::uint32_t side = 100;
+  for (std::uint32_t i = 0; i <= side; ++i) {
+    for (std::uint32_t j = 0; j <= side; ++j) grid.positions.push_back({0, T(2) * T(i) / side, T(2) * T(j) / side});
+  }
+  for (std::uint32_t i = 0; i < side; ++i) {
+    for (std::uint32_t j = 0; j < side; ++j) {
+      const std::uint32_t corner = i * (side + 1) + j;
+      grid.triangles.push_back({corner, corner + side + 1, corner + 1});
+      grid.triangles.push_back({corner + 1, corner + side + 1, corner + side + 2});
+    }
+  }
+  const Ray<T> point{{-std::numeric_limits<T>::denorm_min(), 1, 1}, {3, 5, 7}, 0, 0};
+  const Ray<T> on_plane{{0, T(1.0078125), T(1.00390625)}, {3, 5, 7}, 0, 0};  // inside a triangle
+  REQUIRE_FALSE(raykit::intersect(point, raykit::Triangle<T>{{0, 0, 0}, {0, 2, 0}, {0, 0, 2}}, raykit::exact));
+  for (const Kernel kernel : {Kernel::exact, Kernel::exact_half_open, Kernel::watertight}) {
+    INFO("kernel " << kernel_name(kernel));
+    Scene<T> scene(kernel);
+    scene.add(grid);
+    scene.commit();
+    // the answer on this thread (default environment); exact: a miss, as the routine says
+    const bool expected = scene.intersect(point).has_value();
+    if (kernel != Kernel::watertight) CHECK_FALSE(expected);
+    if (kernel == Kernel::exact) CHECK(scene.intersect(on_plane));  // the grid is there (half-open: never at t == tmin)
+    const std::vector<Ray<T>> rays(100000, point);
+    const auto hits = scene.intersect(raykit::RayBatch<T>{rays.data(), rays.size()});
+    const auto blocked = scene.occluded(raykit::RayBatch<T>{rays.data(), rays.size()});
+    const auto crossings = scene.all_hits(raykit::RayBatch<T>{rays.data(), rays.size()});
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      wrong += hits[i].has_value() != expected || (blocked[i] != 0) != expected || crossings[i].empty() == expected;
+    }
+    CHECK(wrong == 0);
+  }
+}
+
 TEMPLATE_TEST_CASE("scene: invalid rays miss", "[unit][special]", float, double) {
   using T = TestType;
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();

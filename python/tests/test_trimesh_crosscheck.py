@@ -35,7 +35,6 @@ MESHES = {  # name: (file, dtype, rays and points for the numpy path, for the Em
 }
 
 ROWS = []
-TIE_GAPS = {}  # (mesh, path): rays where raykit lost an equal-rounded-t tie to an exactly nearer triangle
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -43,8 +42,8 @@ def print_table(request):
     yield
     if not ROWS:
         return
-    lines = ["", "| mesh | query | trimesh path | cases | disagree | raykit right | raykit tie gap "
-             "| trimesh right | trimesh wrong: missed / triangle not hit / farther triangle |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+    lines = ["", "| mesh | query | trimesh path | cases | disagree | raykit right "
+             "| trimesh right | trimesh wrong: missed / triangle not hit / farther triangle |", "|---|---|---|---:|---:|---:|---:|---:|"]
     lines += [f"| {' | '.join(str(cell) for cell in row)} |" for row in ROWS]
     capture = request.config.pluginmanager.getplugin("capturemanager")
     with capture.global_and_fixture_disabled():
@@ -118,7 +117,7 @@ def test_intersect_disagreements_are_raykit_right(subject, path):
     theirs = trimesh_first_hits(intersector, origins, directions)
     disagree = np.flatnonzero(hits.triangle != theirs)
     raykit_right = trimesh_right = 0
-    wrong, tie_gap, trimesh_wrong = [], [], [0, 0, 0]
+    wrong, trimesh_wrong = [], [0, 0, 0]
     for ray in disagree:
         exact, t = arbiter.first_hits(origins[ray], directions[ray])
         mine_right = (hits.triangle[ray] in exact) if exact else hits.triangle[ray] == -1
@@ -132,15 +131,10 @@ def test_intersect_disagreements_are_raykit_right(subject, path):
             raykit_right += 1
             if exact and abs(hits.t[ray] - t) > 2 * np.spacing(mesh.dtype.type(t)):
                 wrong.append(("t off", int(ray), float(hits.t[ray]), float(t)))
-        elif exact and hits.triangle[ray] >= 0 and arbiter.hit_t(origins[ray], directions[ray], hits.triangle[ray]) == t:
-            # raykit's triangle is hit at a t that rounds to the nearest one's, but lies exactly
-            # farther: the documented tie gap of raykit::Scene (README "Scenes", known gap).
-            tie_gap.append(int(ray))
-        else:
+        else:  # includes a triangle whose t rounds like the nearest one's but lies exactly farther
             wrong.append(("wrong", int(ray), int(hits.triangle[ray]), float(hits.t[ray]), sorted(exact), float(t)))
-    ROWS.append((name, "intersect", path, count, len(disagree), raykit_right, len(tie_gap), trimesh_right,
+    ROWS.append((name, "intersect", path, count, len(disagree), raykit_right, trimesh_right,
                  " / ".join(map(str, trimesh_wrong))))
-    TIE_GAPS[(name, path)] = tie_gap
     assert not wrong, f"raykit wrong on: {wrong[:5]}"
 
 
@@ -161,12 +155,5 @@ def test_contains_disagreements_are_raykit_right(subject, path):
         trimesh_right += theirs[point] == truth and side != "surface"
         if mine[point] != truth:
             wrong.append((points[point].tolist(), side))
-    ROWS.append((name, "contains", path, count, len(disagree), raykit_right, 0, trimesh_right, ""))
+    ROWS.append((name, "contains", path, count, len(disagree), raykit_right, trimesh_right, ""))
     assert not wrong, f"raykit wrong on (point, exact side): {wrong[:5]}"
-
-
-@pytest.mark.xfail(strict=True, reason="known gap: raykit::Scene orders hits by rounded t, so a triangle "
-                   "whose exact t is larger but rounds alike can win the tie (README, Scenes)")
-def test_no_rounded_t_tie_is_lost():
-    assert TIE_GAPS, "run with the cross-check tests above"
-    assert not any(TIE_GAPS.values()), f"lost ties: { {key: len(rays) for key, rays in TIE_GAPS.items()} }"

@@ -91,7 +91,7 @@ def test_242_contains_is_exact_where_rays_meet_vertices_and_edges(dtype, directi
 
 def test_242_contains_near_and_on_the_surface(dtype):
     # The subnormal offsets also catch flush-to-zero: Embree leaves it set in TBB's threads,
-    # where -tiny would read as 0, on the surface (arrays.hpp, GradualUnderflow).
+    # where -tiny would read as 0, on the surface (lib/scene/src/gradual_underflow.hpp).
     mesh = raykit.Mesh(*cube(dtype=dtype))
     info = np.finfo(dtype)
     below, above = np.nextafter(dtype.type(4), dtype.type(0)), np.nextafter(dtype.type(4), dtype.type(5))

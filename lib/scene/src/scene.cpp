@@ -35,6 +35,7 @@
 #include "clusters.hpp"
 #include "embree_device.hpp"
 #include "embree_space.hpp"
+#include "gradual_underflow.hpp"
 #include "kernel_methods.hpp"
 #include "unit_vector.hpp"
 
@@ -511,6 +512,7 @@ struct Scene<T>::Impl {
   }
 
   [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray) const {
+    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     if (!is_valid(ray)) return std::nullopt;
     Context context(ray, kernel, scene_detail::Mode::closest);
     trace(context);
@@ -520,6 +522,7 @@ struct Scene<T>::Impl {
   }
 
   [[nodiscard]] bool occluded(const Ray<T>& ray) const {
+    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     if (!is_valid(ray)) return false;
     Context context(ray, kernel, scene_detail::Mode::any);
     trace(context);
@@ -527,6 +530,7 @@ struct Scene<T>::Impl {
   }
 
   [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const {
+    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     std::vector<SceneHit<T>> result;
     if (!is_valid(ray)) return result;
     Context context(ray, kernel, scene_detail::Mode::all);

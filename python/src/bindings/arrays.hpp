@@ -12,9 +12,6 @@
 #include <nanobind/ndarray.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#if defined(__SSE2__) || defined(_M_X64)
-#include <xmmintrin.h>
-#endif
 
 #include <array>
 #include <cstddef>
@@ -120,28 +117,12 @@ void require_length(const Array& out, std::size_t count, const char* name) {
   }
 }
 
-// IEEE gradual underflow on this thread while it lives. Embree's BVH builds set the SSE flags
-// flush-to-zero and denormals-are-zero in TBB's worker threads and leave them set; raykit's
-// exact predicates assume subnormals (a subnormal coordinate read as 0 turns a miss into a hit).
-class GradualUnderflow {
- public:
-#if defined(__SSE2__) || defined(_M_X64)
-  GradualUnderflow() noexcept : saved_(_mm_getcsr()) { _mm_setcsr(saved_ & ~(flush_to_zero | denormals_are_zero)); }
-  ~GradualUnderflow() { _mm_setcsr(saved_); }
-
- private:
-  static constexpr unsigned flush_to_zero = 0x8000, denormals_are_zero = 0x0040;
-  unsigned saved_;
-#endif
-};
-
 // body(i) for every i in [0, count), on all cores (TBB), with the GIL released: the bodies
 // touch no Python object, only the arrays the caller keeps alive for the call.
 template <class Body>
 void parallel_for_each(std::size_t count, const Body& body) {
   nb::gil_scoped_release unlocked;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
-    const GradualUnderflow ieee;
     for (std::size_t i = range.begin(); i != range.end(); ++i) body(i);
   });
 }
