@@ -1,11 +1,9 @@
 # Benchmarks (Google Benchmark): never run by ctest, never fail a build on timing.
 # -O3 -march=native on these binaries only (never on an exported target); raykit's
 # -ffp-contract=off still applies, so native FMA never changes a result.
-# The scene benchmark needs no Google Benchmark: plain timing of raykit::Scene on the bunny.
+# The scene benchmark (scene/) needs no Google Benchmark: plain timing, see scene/CMakeLists.txt.
 if(TARGET raykit::scene)
-  add_executable(raykit-scene-bench scene_bench.cpp)
-  target_link_libraries(raykit-scene-bench PRIVATE raykit::scene raykit_warnings)
-  target_compile_options(raykit-scene-bench PRIVATE -O2)
+  add_subdirectory(scene)
 endif()
 
 find_package(benchmark QUIET)

@@ -1,0 +1,147 @@
+#include "embree_direct.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace raykit_bench {
+
+namespace {
+
+RTCRay embree_ray(const raykit::Ray<float>& ray) {
+  RTCRay result{};
+  result.org_x = ray.origin.x;
+  result.org_y = ray.origin.y;
+  result.org_z = ray.origin.z;
+  result.dir_x = ray.dir.x;
+  result.dir_y = ray.dir.y;
+  result.dir_z = ray.dir.z;
+  result.tnear = ray.tmin;
+  result.tfar = ray.tmax;
+  result.mask = ~0u;
+  return result;
+}
+
+// Up to 16 rays into Embree's SoA packet; valid[i] = -1 for the rays present, 0 after them.
+void fill_packet(const raykit::Ray<float>* rays, std::size_t count, RTCRay16& packet, int (&valid)[16]) {
+  for (std::size_t lane = 0; lane < 16; ++lane) {
+    valid[lane] = lane < count ? -1 : 0;
+    const RTCRay ray = lane < count ? embree_ray(rays[lane]) : RTCRay{};
+    packet.org_x[lane] = ray.org_x;
+    packet.org_y[lane] = ray.org_y;
+    packet.org_z[lane] = ray.org_z;
+    packet.dir_x[lane] = ray.dir_x;
+    packet.dir_y[lane] = ray.dir_y;
+    packet.dir_z[lane] = ray.dir_z;
+    packet.tnear[lane] = ray.tnear;
+    packet.tfar[lane] = ray.tfar;
+    packet.mask[lane] = ray.mask;
+    packet.time[lane] = 0;
+    packet.id[lane] = 0;
+    packet.flags[lane] = 0;
+  }
+}
+
+}  // namespace
+
+EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
+  device_ = rtcNewDevice(nullptr);
+  if (device_ == nullptr) throw std::runtime_error("rtcNewDevice failed");
+  const auto start = Clock::now();
+  scene_ = rtcNewScene(device_);
+  check("rtcNewScene");
+  if (robust) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  check("rtcNewGeometry");
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangles.size()));
+  check("rtcSetNewGeometryBuffer");
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const raykit::Vec3<float> p = raykit::convert<float>(mesh.positions[i]);
+    vertices[3 * i] = p.x;
+    vertices[3 * i + 1] = p.y;
+    vertices[3 * i + 2] = p.z;
+  }
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    std::copy(mesh.triangles[i].begin(), mesh.triangles[i].end(), indices + 3 * i);
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene_);
+  check("rtcCommitScene");
+  build_seconds_ = seconds_since(start);
+}
+
+EmbreeDirect::~EmbreeDirect() {
+  if (scene_ != nullptr) rtcReleaseScene(scene_);
+  rtcReleaseDevice(device_);
+}
+
+void EmbreeDirect::check(const char* call) const {
+  const RTCError error = rtcGetDeviceError(device_);
+  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string(call) + " failed: Embree error " + std::to_string(error));
+}
+
+Tally EmbreeDirect::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < count; ++i) {
+    RTCRayHit query{};
+    query.ray = embree_ray(rays[i]);
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &query);
+    if (query.hit.geomID != RTC_INVALID_GEOMETRY_ID) tally = tally + Tally{1, query.ray.tfar};
+  }
+  return tally;
+}
+
+Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count) const {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t first = 0; first < count; first += 16) {
+    const std::size_t lanes = std::min<std::size_t>(16, count - first);
+    RTCRayHit16 query;
+    int valid[16];
+    fill_packet(rays + first, lanes, query.ray, valid);
+    std::fill(std::begin(query.hit.geomID), std::end(query.hit.geomID), RTC_INVALID_GEOMETRY_ID);
+    rtcIntersect16(valid, scene_, &context, &query);
+    for (std::size_t lane = 0; lane < lanes; ++lane) {
+      if (query.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) tally = tally + Tally{1, query.ray.tfar[lane]};
+    }
+  }
+  return tally;
+}
+
+Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < count; ++i) {
+    RTCRay ray = embree_ray(rays[i]);
+    rtcOccluded1(scene_, &context, &ray);
+    tally.hits += ray.tfar < 0;  // Embree sets tfar to -inf for an occluded ray
+  }
+  return tally;
+}
+
+Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) const {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t first = 0; first < count; first += 16) {
+    const std::size_t lanes = std::min<std::size_t>(16, count - first);
+    RTCRay16 packet;
+    int valid[16];
+    fill_packet(rays + first, lanes, packet, valid);
+    rtcOccluded16(valid, scene_, &context, &packet);
+    for (std::size_t lane = 0; lane < lanes; ++lane) tally.hits += packet.tfar[lane] < 0;
+  }
+  return tally;
+}
+
+}  // namespace raykit_bench
