@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "raykit/exact/expansion.hpp"
@@ -39,8 +41,18 @@ constexpr int max_refinements = 64;
 [[nodiscard]] double largest_magnitude(const Vec3<double>& v) noexcept {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
+// x 2^exponent, the same double as std::ldexp (one correctly rounded result either way), but a
+// multiplication by the power of two when that power is a normal double: ldexp is a libm call,
+// and with several per query it cost about a fifth of an embree_native query (callgrind).
+[[nodiscard]] double times_power_of_two(double x, int exponent) noexcept {
+  if (exponent < -1022 || exponent > 1023) return std::ldexp(x, exponent);
+  const std::uint64_t bits = static_cast<std::uint64_t>(exponent + 1023) << 52;
+  double power;
+  std::memcpy(&power, &bits, sizeof power);
+  return x * power;
+}
 [[nodiscard]] Vec3<double> scaled(const Vec3<double>& v, int exponent) noexcept {
-  return {std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent)};
+  return {times_power_of_two(v.x, exponent), times_power_of_two(v.y, exponent), times_power_of_two(v.z, exponent)};
 }
 
 // A lower bound of the exact quotient (b - o) / d from its computed value x = fl(fl(b - o) / d),
@@ -134,18 +146,18 @@ void extend(Box& box, const Box& other) noexcept {
 }
 
 float EmbreeRay::far_parameter(double t) const noexcept {
-  const double s = std::ldexp((t - start_hi) - start_lo, parameter_exponent);
+  const double s = times_power_of_two((t - start_hi) - start_lo, parameter_exponent);
   // (t - hi) - lo errs by at most u |t - hi| + u |result| <= 2u |result| + u |lo|: the relative
   // 2^-20 covers the first, the last term the second.
   const double margin = std::abs(s) * 0x1p-20 + pad +
-                        std::abs(std::ldexp(start_lo, parameter_exponent)) * 0x1p-50;
+                        std::abs(times_power_of_two(start_lo, parameter_exponent)) * 0x1p-50;
   const double bound = s + margin;
   if (!(bound > 0)) return 0.0f;
   return round_up_to_float(bound);
 }
 
 double EmbreeRay::caller_parameter(float s) const noexcept {
-  return start_hi + (start_lo + std::ldexp(static_cast<double>(s), -parameter_exponent));
+  return start_hi + (start_lo + times_power_of_two(static_cast<double>(s), -parameter_exponent));
 }
 
 EmbreeSpace::EmbreeSpace(const Box& scene_box) noexcept {
@@ -163,7 +175,7 @@ EmbreeSpace::EmbreeSpace(const Box& scene_box) noexcept {
   tolerance_ = 0x1p-30 * size;
   // The region a relevant point can lie in: the scene box grown by the pad (a hit point up to
   // pad / 2 beyond its primitive counts, see embree_space.hpp).
-  region_ = outward(inflated(scene_box, std::ldexp(pad_, -exponent_)));
+  region_ = outward(inflated(scene_box, times_power_of_two(pad_, -exponent_)));
   region_centred_ = outward(centred(region_, center_));
   region_local_ = {scaled(region_centred_.lo, exponent_), scaled(region_centred_.hi, exponent_)};
 }
@@ -203,8 +215,8 @@ EmbreeRay EmbreeSpace::ray(const Ray<double>& ray) const noexcept {
   result.start_lo = 0;
 
   const Box checked = inflated(region_local_, margin_);
-  const double margin_in_world = std::ldexp(margin_, -exponent_);
-  const double tolerance_in_world = std::ldexp(tolerance_, -exponent_);
+  const double margin_in_world = times_power_of_two(margin_, -exponent_);
+  const double tolerance_in_world = times_power_of_two(tolerance_, -exponent_);
   for (int refinement = 0; refinement < max_refinements; ++refinement) {
     const Vec3<double> start = start_point(ray.origin, ray.dir, center_, result.start_hi,
                                            result.start_lo, tolerance_in_world);

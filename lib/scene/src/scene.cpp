@@ -254,12 +254,13 @@ template <class T>
   using Wide = long double;
   SceneHit<T> hit{candidate.t, candidate.geometry, candidate.primitive, candidate.b0, candidate.b1,
                   candidate.b2, {}, {}, geometry.kind()};
-  const Vec3<T> fallback = facing_ray(ray);
+  // The fallback is computed only for a normal that rounds to zero, not for every hit.
+  const auto or_fallback = [&ray](const std::optional<Vec3<T>>& normal) { return normal ? *normal : facing_ray(ray); };
   if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
     const Triangle<T> tri = triangle_of(mesh->mesh, candidate.primitive);
     const Vec3<Wide> a = convert<Wide>(tri.a);
     hit.geometric_normal =
-        unit_vector<T>(cross(convert<Wide>(tri.b) - a, convert<Wide>(tri.c) - a)).value_or(fallback);
+        or_fallback(unit_vector<T>(cross(convert<Wide>(tri.b) - a, convert<Wide>(tri.c) - a)));
     hit.shading_normal = hit.geometric_normal;
     if (!mesh->mesh.normals.empty()) {
       const std::array<std::uint32_t, 3>& corners = mesh->mesh.triangles[candidate.primitive];
@@ -273,11 +274,11 @@ template <class T>
   }
   if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
     const Vec3<Wide> point = convert<Wide>(ray.origin) + static_cast<Wide>(candidate.t) * convert<Wide>(ray.dir);
-    hit.geometric_normal = unit_vector<T>(point - convert<Wide>(sphere->center)).value_or(fallback);
+    hit.geometric_normal = or_fallback(unit_vector<T>(point - convert<Wide>(sphere->center)));
   } else if (const auto* plane = std::get_if<Plane<T>>(&geometry.shape)) {
-    hit.geometric_normal = unit_vector<T>(plane->normal).value_or(fallback);
+    hit.geometric_normal = or_fallback(unit_vector<T>(plane->normal));
   } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
-    hit.geometric_normal = polygon->normal.value_or(fallback);
+    hit.geometric_normal = or_fallback(polygon->normal);
   }
   hit.shading_normal = hit.geometric_normal;
   return hit;
