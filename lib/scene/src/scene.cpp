@@ -159,7 +159,12 @@ bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T
     const std::size_t end = std::min(begin + triangles_per_cluster, mesh->order.size());
     for (std::size_t slot = begin; slot < end && !context.done(); ++slot) {
       const std::uint32_t index = mesh->order[slot];
-      const auto hit = triangle_hit(context.kernel, ray, triangle_of(mesh->mesh, index));
+      const Triangle<T> triangle = triangle_of(mesh->mesh, index);
+      if (context.mode == Mode::any) {
+        if (triangle_hits(context.kernel, ray, triangle)) offer(0, index, 1, 0, 0);  // only "found" is read
+        continue;
+      }
+      const auto hit = triangle_hit(context.kernel, ray, triangle);
       if (hit) offer(hit->t, index, hit->b0, hit->b1, hit->b2);
     }
   } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
