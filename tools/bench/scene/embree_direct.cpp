@@ -42,6 +42,32 @@ void fill_packet(const raykit::Ray<float>* rays, std::size_t count, RTCRay16& pa
   }
 }
 
+// answer(context, ray) for each ray; answer(context, packet, valid, lanes) for each group of 16.
+template <class Answer>
+Tally for_each_ray(const raykit::Ray<float>* rays, std::size_t count, Answer answer) {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t i = 0; i < count; ++i) tally = tally + answer(context, rays[i]);
+  return tally;
+}
+RTCRay16& rays_of(RTCRay16& packet) { return packet; }
+RTCRay16& rays_of(RTCRayHit16& packet) { return packet.ray; }
+template <class Packet, class Answer>
+Tally for_each_packet(const raykit::Ray<float>* rays, std::size_t count, Answer answer) {
+  Tally tally;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  for (std::size_t first = 0; first < count; first += 16) {
+    const std::size_t lanes = std::min<std::size_t>(16, count - first);
+    Packet packet;
+    int valid[16];
+    fill_packet(rays + first, lanes, rays_of(packet), valid);
+    tally = tally + answer(context, packet, valid, lanes);
+  }
+  return tally;
+}
+
 }  // namespace
 
 EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
@@ -86,62 +112,45 @@ void EmbreeDirect::check(const char* call) const {
 }
 
 Tally EmbreeDirect::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
-  Tally tally;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (std::size_t i = 0; i < count; ++i) {
+  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
     RTCRayHit query{};
-    query.ray = embree_ray(rays[i]);
+    query.ray = embree_ray(ray);
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &query);
-    if (query.hit.geomID != RTC_INVALID_GEOMETRY_ID) tally = tally + Tally{1, query.ray.tfar};
-  }
-  return tally;
+    return query.hit.geomID != RTC_INVALID_GEOMETRY_ID ? Tally{1, query.ray.tfar} : Tally{};
+  });
 }
 
 Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count) const {
-  Tally tally;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (std::size_t first = 0; first < count; first += 16) {
-    const std::size_t lanes = std::min<std::size_t>(16, count - first);
-    RTCRayHit16 query;
-    int valid[16];
-    fill_packet(rays + first, lanes, query.ray, valid);
+  return for_each_packet<RTCRayHit16>(rays, count, [&](RTCIntersectContext& context, RTCRayHit16& query, int* valid,
+                                                       std::size_t lanes) {
     std::fill(std::begin(query.hit.geomID), std::end(query.hit.geomID), RTC_INVALID_GEOMETRY_ID);
     rtcIntersect16(valid, scene_, &context, &query);
+    Tally tally;
     for (std::size_t lane = 0; lane < lanes; ++lane) {
       if (query.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) tally = tally + Tally{1, query.ray.tfar[lane]};
     }
-  }
-  return tally;
+    return tally;
+  });
 }
 
+// Embree sets tfar to -inf for an occluded ray.
 Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const {
-  Tally tally;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (std::size_t i = 0; i < count; ++i) {
-    RTCRay ray = embree_ray(rays[i]);
-    rtcOccluded1(scene_, &context, &ray);
-    tally.hits += ray.tfar < 0;  // Embree sets tfar to -inf for an occluded ray
-  }
-  return tally;
+  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
+    RTCRay query = embree_ray(ray);
+    rtcOccluded1(scene_, &context, &query);
+    return Tally{query.tfar < 0 ? 1u : 0u, 0};
+  });
 }
 
 Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) const {
-  Tally tally;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (std::size_t first = 0; first < count; first += 16) {
-    const std::size_t lanes = std::min<std::size_t>(16, count - first);
-    RTCRay16 packet;
-    int valid[16];
-    fill_packet(rays + first, lanes, packet, valid);
+  return for_each_packet<RTCRay16>(rays, count, [&](RTCIntersectContext& context, RTCRay16& packet, int* valid,
+                                                    std::size_t lanes) {
     rtcOccluded16(valid, scene_, &context, &packet);
+    Tally tally;
     for (std::size_t lane = 0; lane < lanes; ++lane) tally.hits += packet.tfar[lane] < 0;
-  }
-  return tally;
+    return tally;
+  });
 }
 
 }  // namespace raykit_bench
