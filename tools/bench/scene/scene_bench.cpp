@@ -10,7 +10,7 @@
 // MESH: bunny or bunny-x16 (bench_mesh.hpp). Rays: bench_rays.hpp, RAYKIT_BENCH_SIDE^2 of each
 // set (default 512); each figure is the best of RAYKIT_BENCH_REPEATS runs (default 3), on 1 and
 // on 2 threads (tally.hpp). Output: tab-separated lines
-//   build  <mesh> <engine> <seconds>
+//   build  <mesh> <engine> <seconds> <seconds of Scene::commit() alone, -1 for the anchors>
 //   rays   <mesh> <engine> <closest|any> <camera|inside> <threads> <rays per second> <hits> <sum of t>
 #include <cstdio>
 #include <cstdlib>
@@ -55,8 +55,10 @@ class Benchmark {
  public:
   Benchmark(std::string mesh_name, int repeats) : mesh_(std::move(mesh_name)), repeats_(repeats) {}
 
-  void build(const std::string& engine, double seconds) const {
-    std::printf("build\t%s\t%s\t%.4f\n", mesh_.c_str(), engine.c_str(), seconds);
+  // seconds: from the mesh in memory to a structure that answers queries (every engine);
+  // commit: raykit::Scene::commit() alone.
+  void build(const std::string& engine, double seconds, double commit = -1) const {
+    std::printf("build\t%s\t%s\t%.4f\t%.4f\n", mesh_.c_str(), engine.c_str(), seconds, commit);
     std::fflush(stdout);
   }
 
@@ -105,7 +107,7 @@ void run_scene(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double
   const RaySets<T> rays = sets_in<T>(all);
   const SceneEngine<T> engine(mesh, kernel_named(kernel));
   const std::string name = "scene " + kernel + (sizeof(T) == 4 ? " float" : " double");
-  bench.build(name, engine.build_seconds());
+  bench.build(name, engine.build_seconds(), engine.commit_seconds());
   bench.queries(name, rays, [&](const raykit::Ray<T>* r, std::size_t n) { return engine.closest(r, n); },
                 [&](const raykit::Ray<T>* r, std::size_t n) { return engine.any(r, n); });
 }

@@ -18,11 +18,14 @@ class SceneEngine {
     mesh.triangles = obj.triangles;
     const auto start = Clock::now();
     scene_.add(mesh);
+    const auto commit_start = Clock::now();
     scene_.commit();
     build_seconds_ = seconds_since(start);
+    commit_seconds_ = seconds_since(commit_start);
   }
 
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
+  [[nodiscard]] double commit_seconds() const { return commit_seconds_; }
 
   Tally closest(const raykit::Ray<T>* rays, std::size_t count) const {
     Tally tally;
@@ -39,7 +42,7 @@ class SceneEngine {
 
  private:
   raykit::Scene<T> scene_;
-  double build_seconds_ = 0;
+  double build_seconds_ = 0, commit_seconds_ = 0;
 };
 
 }  // namespace raykit_bench
