@@ -58,6 +58,10 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
   function reference(engine, base) {  # the same-precision embree_native row
     return engine ~ / double$/ || engine ~ /^cgal/ ? base " double" : base " float"
   }
+  function commit_seconds(mesh, engine) {
+    if (!((mesh, engine) in commit) || commit[mesh, engine] < 0) return "-"
+    return sprintf("%.3f", commit[mesh, engine])
+  }
   function mrays(key) { return (key in speed) ? sprintf("%.2f", speed[key] / 1e6) : "-" }
   function ratio(key, other) {
     return (key in speed && other in speed) ? sprintf("%.2f", speed[key] / speed[other]) : "-"
@@ -81,7 +85,7 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
         printf "| %s | %s | %s | %s | %s | %s | %s | %s | %.0f |\n", e, mrays(k SUBSEP 1), mrays(k SUBSEP 2),
                ratio(k SUBSEP 1, native), ratio(k SUBSEP 1, direct), ((k SUBSEP 1) in hits) ? hits[k, 1] : "-",
                ((mesh, e) in build) ? sprintf("%.3f", build[mesh, e]) : "-",
-               ((mesh, e) in commit) && commit[mesh, e] >= 0 ? sprintf("%.3f", commit[mesh, e]) : "-", peak[mesh, e] / 1024
+               commit_seconds(mesh, e), peak[mesh, e] / 1024
       }
       printf "\n#### %s: any hit (occluded), camera rays and %d inside rays of length 0.1 x diagonal\n\n", mesh, side * side
       print "| engine | camera 1 thread | camera 2 threads | inside 1 thread | inside 2 threads | x embree_native | x rtcOccluded1 | inside hits |"
