@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The scene benchmark in one command: fetches the bunny, builds raykit-scene-bench (Release) and
 # runs every configuration as its own process under /usr/bin/time -v (peak memory), then prints
-# Markdown tables: closest-hit and any-hit rays/s on 1 and 2 threads, ratios to raykit::Scene's
+# Markdown tables: closest-hit and any-hit rays/s on 1 (per CPU second) and 2 threads (wall clock), ratios to raykit::Scene's
 # embree_native kernel and to plain Embree's rtcIntersect1 / rtcOccluded1, build s, peak MB.
 #
 #   tools/bench/run-scenes.sh [BUILD_DIR]       (default: <repo>/build-bench-release)
@@ -69,14 +69,15 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
   $1 == "triangles" { triangles[$2] = $3 }
   $1 == "peak" { peak[$2, $3] = $4; if (!(($2, $3) in seen)) { seen[$2, $3] = 1; order[$2] = order[$2] "\t" $3 } }
   $1 == "build" { build[$2, $3] = $4; commit[$2, $3] = $5 }
-  $1 == "rays" { speed[$2, $3, $4, $5, $6] = $7; hits[$2, $3, $4, $5, $6] = $8 }
+  # 1 thread: rays per CPU second of the thread; 2 threads: rays per wall-clock second
+  $1 == "rays" { speed[$2, $3, $4, $5, $6] = $6 == 1 ? $10 : $7; hits[$2, $3, $4, $5, $6] = $8 }
   END {
     split("'"$meshes"'", mesh_list, " ")
     for (m = 1; m in mesh_list; ++m) {
       mesh = mesh_list[m]
       count = split(substr(order[mesh], 2), engines, "\t")
       printf "\n#### %s (%s triangles): closest hit, %d x %d camera rays\n\n", mesh, triangles[mesh], side, side
-      print "| engine | 1 thread Mrays/s | 2 threads Mrays/s | x embree_native | x rtcIntersect1 | hits | build s | commit() s | peak MB |"
+      print "| engine | 1 thread Mrays/CPU-s | 2 threads Mrays/s | x embree_native | x rtcIntersect1 | hits | build s | commit() s | peak MB |"
       print "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
       for (i = 1; i <= count; ++i) {
         e = engines[i]; k = mesh SUBSEP e SUBSEP "closest" SUBSEP "camera"
@@ -100,5 +101,5 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
                mrays(n SUBSEP 2), ratio(n SUBSEP 1, native), ratio(n SUBSEP 1, direct), hits[n, 1]
       }
     }
-    print "\nMrays/s: best of '"${RAYKIT_BENCH_REPEATS:-3}"' runs. Ratios: 1 thread (any hit: inside rays) to raykit::Scene embree_native of the same precision (CGAL: double) and to plain Embree rtcIntersect1 / rtcOccluded1 (the rows embree rtcIntersect1 / rtcOccluded1).\nbuild s: from the mesh in memory to a structure that answers queries (raykit::Scene: add() + commit(); Embree: buffers + rtcCommitScene; CGAL: Triangle_3s + tree.build()), with Embree'"'"'s and TBB'"'"'s build threads on every core; peak MB: the whole process (maximum resident set of /usr/bin/time -v), mesh and rays included (the row mesh + rays only is that part alone)."
+    print "\nMillions of rays per second, best of '"${RAYKIT_BENCH_REPEATS:-3}"' runs: 1 thread per second of the thread'"'"'s CPU time (robust to other load on the machine), 2 threads (task_arena(2) + parallel_reduce) per wall-clock second (so other load on the machine slows them). Ratios: 1 thread (any hit: inside rays) to raykit::Scene embree_native of the same precision (CGAL: double) and to plain Embree rtcIntersect1 / rtcOccluded1 (the rows embree rtcIntersect1 / rtcOccluded1).\nbuild s: from the mesh in memory to a structure that answers queries (raykit::Scene: add() + commit(); Embree: buffers + rtcCommitScene; CGAL: Triangle_3s + tree.build()), with Embree'"'"'s and TBB'"'"'s build threads on every core; peak MB: the whole process (maximum resident set of /usr/bin/time -v), mesh and rays included (the row mesh + rays only is that part alone)."
   }' "$results"

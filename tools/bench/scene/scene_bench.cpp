@@ -12,6 +12,7 @@
 // on 2 threads (tally.hpp). Output: tab-separated lines
 //   build  <mesh> <engine> <seconds> <seconds of Scene::commit() alone, -1 for the anchors>
 //   rays   <mesh> <engine> <closest|any> <camera|inside> <threads> <rays per second> <hits> <sum of t>
+//          <rays per CPU second of the calling thread (1 thread only; 0 otherwise)>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -74,8 +75,9 @@ class Benchmark {
     for (const Run& run : runs) {
       for (const int threads : {1, 2}) {
         const Throughput result = measure(run.answer, run.count, threads, repeats_);
-        std::printf("rays\t%s\t%s\t%s\t%s\t%d\t%.0f\t%zu\t%.6g\n", mesh_.c_str(), run.engine.c_str(), run.query.c_str(),
-                    run.set.c_str(), threads, result.rays_per_second, result.tally.hits, result.tally.t_sum);
+        std::printf("rays\t%s\t%s\t%s\t%s\t%d\t%.0f\t%zu\t%.6g\t%.0f\n", mesh_.c_str(), run.engine.c_str(),
+                    run.query.c_str(), run.set.c_str(), threads, result.rays_per_second, result.tally.hits,
+                    result.tally.t_sum, result.rays_per_cpu_second);
         std::fflush(stdout);
       }
     }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstddef>
 #include <functional>
 
@@ -27,8 +28,17 @@ inline double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// The CPU time the calling thread has used: on a loaded machine (other builds on the same two
+// cores) it counts only the time the benchmark actually ran, where wall time counts the waits.
+inline double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 struct Throughput {
-  double rays_per_second = 0;  // the best of the repeats
+  double rays_per_second = 0;      // wall time, the best of the repeats
+  double rays_per_cpu_second = 0;  // 1 thread: the thread's CPU time, the best of the repeats
   Tally tally;
 };
 
@@ -42,7 +52,9 @@ inline Throughput measure(const RangeQuery& query, std::size_t count, int thread
     const auto start = Clock::now();
     Tally tally;
     if (threads == 1) {
+      const double cpu_start = thread_cpu_seconds();
       tally = query(0, count);
+      result.rays_per_cpu_second = std::max(result.rays_per_cpu_second, count / (thread_cpu_seconds() - cpu_start));
     } else {
       tally = arena.execute([&] {
         return tbb::parallel_reduce(
