@@ -14,8 +14,8 @@
 
 namespace raykit::scene_detail {
 
-// Measured (tools/bench/scene_bench.cpp, 384^2 primary rays on the 69,666-triangle Stanford
-// bunny, 1 thread, best of 3, on a loaded 2-core machine), Mrays/s for C = 1 / 2 / 4 / 8 / 16:
+// Measured (raykit-scene-bench, tools/bench/scene/, 384^2 primary rays on the 69,666-triangle
+// Stanford bunny, 1 thread, best of 3, on a loaded 2-core machine), Mrays/s for C = 1 / 2 / 4 / 8 / 16:
 //   float  moller_trumbore 2.10 1.62 1.44 0.96 0.68   exact 1.59 1.14 0.76 0.53 0.34
 //   double moller_trumbore 2.22 1.65 1.23 0.96 0.70   exact 1.06 0.80 0.61 0.45 0.31
 // (watertight and exact_half_open alike; embree_native does not use clusters). One triangle

@@ -3,7 +3,9 @@
 // the plain 1 -> 4 midpoint subdivision (1,114,656 triangles), generated at run time.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -41,7 +43,9 @@ inline ObjMesh load_bench_mesh(const std::string& name) {
   if (name != "bunny" && name != "bunny-x16") {
     throw std::invalid_argument("unknown mesh '" + name + "' (bunny or bunny-x16)");
   }
-  ObjMesh mesh = read_obj(bunny_path());
+  const std::string path = bunny_path();
+  if (!std::ifstream(path)) throw std::runtime_error(path + ": cannot open (run tools/fetch-bench-data.sh)");
+  ObjMesh mesh = read_obj(path);
   if (name == "bunny-x16") mesh = split_at_midpoints(split_at_midpoints(mesh));
   return mesh;
 }

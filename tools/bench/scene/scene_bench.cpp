@@ -34,9 +34,12 @@ using namespace raykit_bench;
 int environment_number(const char* name, int fallback) {
   const char* value = std::getenv(name);
   if (value == nullptr) return fallback;
-  const int number = std::atoi(value);
-  if (number <= 0) throw std::invalid_argument(std::string(name) + " must be a positive integer, not '" + value + "'");
-  return number;
+  char* end = nullptr;
+  const long number = std::strtol(value, &end, 10);
+  if (end == value || *end != '\0' || number <= 0 || number > 100000) {
+    throw std::invalid_argument(std::string(name) + " must be an integer in 1 .. 100000, not '" + value + "'");
+  }
+  return static_cast<int>(number);
 }
 
 // The rays of both sets in one precision.
