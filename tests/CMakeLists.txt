@@ -4,9 +4,9 @@ include(Catch)
 # One Catch2 executable per test file; test files mirror headers (tests/triangle_test.cpp
 # for include/raykit/triangle.hpp).
 file(GLOB raykit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# cast_test runs the raykit-cast binary: only with the tools.
+# cast_test and audit_test run the raykit-cast and raykit-audit binaries: only with the tools.
 if(NOT RAYKIT_BUILD_TOOLS)
-  list(FILTER raykit_test_sources EXCLUDE REGEX "/cast_test\\.cpp$")
+  list(FILTER raykit_test_sources EXCLUDE REGEX "/(cast|audit)_test\\.cpp$")
 endif()
 foreach(source IN LISTS raykit_test_sources)
   get_filename_component(name ${source} NAME_WE)
@@ -14,7 +14,7 @@ foreach(source IN LISTS raykit_test_sources)
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # discovered below, with their data fixtures
-  if(NOT name MATCHES "^(watertight|mesh|scene_mesh|cast)_test$")
+  if(NOT name MATCHES "^(watertight|mesh|scene_mesh|cast|audit)_test$")
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()
 endforeach()
@@ -130,4 +130,16 @@ if(RAYKIT_BUILD_TOOLS)
   add_dependencies(cast_test raykit-cast)
   catch_discover_tests(cast_test TEST_PREFIX "cast_test: "
     PROPERTIES FIXTURES_REQUIRED raykit_bench_data)
+endif()
+
+# raykit-audit, run as a program at a small size (tests/audit_test.cpp); its leak map needs the
+# CGAL demo mesh of the fixture watertight.fetch_test_data.
+if(RAYKIT_BUILD_TOOLS)
+  target_link_libraries(audit_test PRIVATE raykit::image)
+  target_compile_definitions(audit_test PRIVATE
+    RAYKIT_AUDIT_EXECUTABLE="$<TARGET_FILE:raykit-audit>"
+    RAYKIT_AUDIT_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/audit_test_work")
+  add_dependencies(audit_test raykit-audit)
+  catch_discover_tests(audit_test TEST_PREFIX "audit_test: "
+    PROPERTIES FIXTURES_REQUIRED raykit_test_data)
 endif()
