@@ -5,8 +5,6 @@
 // message.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,36 +15,20 @@
 #include <vector>
 
 #include "raykit/image.hpp"
+#include "support/run_program.hpp"
 #include "support/test_data.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr together
-};
+using raykit_test::Outcome;
 
-Outcome audit(const std::string& arguments) {
-  const std::string command = std::string("'") + RAYKIT_AUDIT_EXECUTABLE + "' " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  const int status = pclose(pipe);
-  INFO(command << "\n" << output);
-  REQUIRE(WIFEXITED(status));  // never a crash
-  return {WEXITSTATUS(status), output};
+Outcome audit(const std::vector<std::string>& arguments) {
+  return raykit_test::run_program(RAYKIT_AUDIT_EXECUTABLE, arguments);
 }
 
-fs::path work_folder(const std::string& name) {
-  const fs::path folder = fs::path(RAYKIT_AUDIT_WORK_DIR) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path work_folder(const std::string& name) { return raykit_test::fresh_folder(RAYKIT_AUDIT_WORK_DIR, name); }
 
 std::string read_text(const fs::path& path) {
   std::ifstream file(path);
@@ -117,7 +99,7 @@ bool has_test_mesh() { return std::ifstream(raykit_test::test_data_directory("cg
 
 TEST_CASE("audit: a small run writes the report and charts; the exact rows are clean", "[oracle][watertight]") {
   const fs::path out = work_folder("small");
-  const Outcome run = audit("--cases 200 --leak-map-width 128 --out '" + out.string() + "'");
+  const Outcome run = audit({"--cases", "200", "--leak-map-width", "128", "--out", out.string()});
   INFO(run.output);
   REQUIRE(run.status == 0);
   const std::string report = read_text(out / "report.md");
@@ -187,8 +169,8 @@ TEST_CASE("audit: a small run writes the report and charts; the exact rows are c
 
 TEST_CASE("audit: --families, --methods and --precisions select the rows", "[oracle]") {
   const fs::path out = work_folder("selection");
-  const Outcome run = audit("--cases 50 --families triangle/edge,plane --methods exact,moller_trumbore,naive "
-                            "--precisions double --out '" + out.string() + "'");
+  const Outcome run = audit({"--cases", "50", "--families", "triangle/edge,plane", "--methods",
+                             "exact,moller_trumbore,naive", "--precisions", "double", "--out", out.string()});
   INFO(run.output);
   REQUIRE(run.status == 0);
   const std::vector<Table> primitives = method_tables(tables(read_text(out / "report.md")));
@@ -207,21 +189,24 @@ TEST_CASE("audit: --families, --methods and --precisions select the rows", "[ora
 
 TEST_CASE("audit: bad arguments exit non-zero with a message", "[unit]") {
   const fs::path out = work_folder("bad");
-  const auto fails_with = [&](const std::string& arguments, const std::string& message) {
+  const auto fails_with = [&](std::vector<std::string> arguments, const std::string& message) {
+    arguments.insert(arguments.end(), {"--out", out.string()});
     const Outcome run = audit(arguments);
-    INFO(arguments << "\n" << run.output);
+    INFO(run.output);
     CHECK(run.status != 0);
     CHECK(run.output.find(message) != std::string::npos);
   };
-  fails_with("--cases 0", "--cases");
-  fails_with("--cases many", "--cases");
-  fails_with("--families triangle/nowhere --out '" + out.string() + "'", "unknown family \"triangle/nowhere\"");
-  fails_with("--methods fastest --out '" + out.string() + "'", "unknown method \"fastest\"");
-  fails_with("--precisions half --out '" + out.string() + "'", "unknown precision \"half\"");
-  fails_with("--mesh /nonexistent/mesh.off --out '" + out.string() + "'", "/nonexistent/mesh.off: cannot open");
-  const std::string not_a_mesh = (out / "broken.off").string();
-  std::ofstream(not_a_mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";  // an open triangle
-  fails_with("--cases 10 --mesh '" + not_a_mesh + "' --out '" + out.string() + "'", "not a closed mesh");
+  fails_with({"--cases", "0"}, "--cases");
+  fails_with({"--cases", "many"}, "--cases");
+  fails_with({"--families", "triangle/nowhere"}, "unknown family \"triangle/nowhere\"");
+  fails_with({"--methods", "fastest"}, "unknown method \"fastest\"");
+  fails_with({"--precisions", "half"}, "unknown precision \"half\"");
+  fails_with({"--mesh", "/nonexistent/mesh.off"}, "/nonexistent/mesh.off: cannot open");
+  const std::string open_mesh = (out / "open.off").string();
+  std::ofstream(open_mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";  // one triangle: not closed
+  fails_with({"--cases", "10", "--mesh", open_mesh}, "not a closed mesh");
   std::ofstream(out / "file") << "x";
-  fails_with("--cases 10 --out '" + (out / "file" / "below").string() + "'", "file");
+  const Outcome below_a_file = audit({"--cases", "10", "--out", (out / "file" / "below").string()});
+  CHECK(below_a_file.status != 0);
+  CHECK(below_a_file.output.find("raykit-audit: error:") != std::string::npos);
 }

@@ -3,8 +3,6 @@
 // determinism across thread counts, and its error messages and exit statuses.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,44 +17,19 @@
 #include <nlohmann/json.hpp>
 
 #include "raykit/image.hpp"
+#include "support/run_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quoted(const std::string& argument) {
-  std::string quoted = "'";
-  for (const char c : argument) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
+using raykit_test::Outcome;
 
 Outcome cast(const std::vector<std::string>& arguments) {
-  std::string command = quoted(RAYKIT_CAST_EXECUTABLE);
-  for (const std::string& argument : arguments) command += " " + quoted(argument);
-  command += " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string output;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
-  const int status = pclose(pipe);
-  INFO("raykit-cast " << command << "\n" << output);
-  REQUIRE(WIFEXITED(status));  // never a crash (a signal)
-  return {WEXITSTATUS(status), output};
+  return raykit_test::run_program(RAYKIT_CAST_EXECUTABLE, arguments);
 }
 
-// A fresh folder per test case, so that ctest may run the cases in parallel.
-fs::path work_folder(const std::string& name) {
-  const fs::path folder = fs::path(RAYKIT_CAST_WORK_DIR) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path work_folder(const std::string& name) { return raykit_test::fresh_folder(RAYKIT_CAST_WORK_DIR, name); }
 
 std::string write_file(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;

@@ -27,15 +27,10 @@ std::string percent(double rate) {
   return buffer;
 }
 
-// Methods in first-seen order.
 std::vector<std::string> methods_of(const std::vector<FamilyResult>& results, const std::string& primitive) {
-  std::vector<std::string> methods;
-  for (const FamilyResult& r : results) {
-    if (r.primitive == primitive && std::find(methods.begin(), methods.end(), r.method) == methods.end()) {
-      methods.push_back(r.method);
-    }
-  }
-  return methods;
+  return distinct(
+      results, [](const FamilyResult& r) { return r.method; },
+      [&](const FamilyResult& r) { return r.primitive == primitive; });
 }
 
 // White (0) through yellow to red (1) on a log scale from 1e-5.
@@ -120,12 +115,9 @@ Svg t_error_histograms(const std::string& primitive, const std::vector<FamilyRes
 Svg disagreement_heatmap(const std::string& primitive, const std::vector<FamilyResult>& results) {
   const std::vector<std::string> methods = methods_of(results, primitive);
   const std::vector<std::string> precisions{"float", "double"};
-  std::vector<std::string> families;
-  for (const FamilyResult& r : results) {
-    if (r.primitive == primitive && std::find(families.begin(), families.end(), r.family) == families.end()) {
-      families.push_back(r.family);
-    }
-  }
+  const std::vector<std::string> families = distinct(
+      results, [](const FamilyResult& r) { return r.family; },
+      [&](const FamilyResult& r) { return r.primitive == primitive; });
   const double left = 170, top = 80, cell_width = 82, cell_height = 24;
   const std::size_t columns = methods.size() * precisions.size();
   Svg svg(left + cell_width * double(columns) + 20, top + cell_height * double(families.size()) + 40);
@@ -165,29 +157,31 @@ Svg disagreement_heatmap(const std::string& primitive, const std::vector<FamilyR
 Svg sphere_sweep_chart(const std::vector<SweepResult>& results) {
   const std::vector<std::string> precisions{"float", "double"};
   const std::vector<std::string> methods{"naive", "stable", "exact"};
-  const double panel_width = 420, panel_height = 240, left = 60, top = 60, gap = 70;
+  const double panel_width = 420, panel_height = 240, left = 60, top = 75, gap = 70;
   Svg svg(left + 2 * (panel_width + gap), top + panel_height + 60);
   svg.text(left, 22, "Far/small sphere: rays swept across the silhouette (closest approach 0.5 r .. 1.5 r)", 14);
   svg.text(left, 40, "misclassified (hit/miss differs from the CGAL oracle) against distance / radius", 12);
   double largest = 0;
   for (const SweepResult& r : results) largest = std::max(largest, r.cases ? double(r.wrong) / double(r.cases) : 0.0);
-  const double y_max = std::max(0.05, std::ceil(largest * 20) / 20);  // a multiple of 5%
+  const int y_steps = std::max(1, static_cast<int>(std::ceil(largest * 10 - 1e-9)));  // 10% each
+  const double y_max = y_steps / 10.0;
   for (std::size_t p = 0; p < precisions.size(); ++p) {
     const double x0 = left + double(p) * (panel_width + gap), base = top + panel_height;
-    const double last_decade = precisions[p] == "float" ? 6 : 12;
+    const double last_decade = precisions[p] == "float" ? 7 : 14;
     svg.text(x0 + panel_width / 2, top - 6, precisions[p], 13, "middle");
     for (int d = 1; d <= int(last_decade); ++d) {
       const double x = x0 + panel_width * (d - 1) / (last_decade - 1);
       svg.line(x, top, x, base, colour_of("grid"));
       svg.text(x, base + 14, "1e" + std::to_string(d), 9, "middle");
     }
-    for (int k = 0; k <= 5; ++k) {
-      const double y = base - panel_height * k / 5;
+    for (int k = 0; k <= y_steps; ++k) {
+      const double y = base - panel_height * k / y_steps;
       svg.line(x0, y, x0 + panel_width, y, colour_of("grid"));
-      svg.text(x0 - 4, y + 4, percent(y_max * k / 5), 9, "end");
+      svg.text(x0 - 4, y + 4, percent(k / 10.0), 9, "end");
     }
     svg.text(x0 + panel_width / 2, base + 30, "distance / radius", 11, "middle");
-    for (std::size_t m = 0; m < methods.size(); ++m) {
+    // exact first and widest, so the fast methods' lines stay visible where all are at 0
+    for (std::size_t m = methods.size(); m-- > 0;) {
       std::vector<std::pair<double, double>> points;
       for (const SweepResult& r : results) {
         if (r.precision != precisions[p] || r.method != methods[m] || r.cases == 0) continue;
@@ -195,7 +189,7 @@ Svg sphere_sweep_chart(const std::vector<SweepResult>& results) {
         const double y = base - panel_height * (double(r.wrong) / double(r.cases)) / y_max;
         points.push_back({x, y});
       }
-      svg.polyline(points, colour_of(methods[m]), methods[m] == "exact" ? 3 : 1.8);
+      svg.polyline(points, colour_of(methods[m]), methods[m] == "exact" ? 4 : 1.8);
       for (const auto& [x, y] : points) svg.circle(x, y, 2.2, colour_of(methods[m]));
       svg.rect(x0 + 10 + 80 * double(m), top + 8, 12, 12, colour_of(methods[m]));
       svg.text(x0 + 26 + 80 * double(m), top + 19, methods[m], 11);

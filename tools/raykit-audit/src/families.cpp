@@ -130,8 +130,9 @@ bool check_polygon(FamilyTally& tally, const families::PolygonCase<T>& c) {
 // Case i of a family comes from (seed, "audit/<id>/<precision>", i) alone, so a run with more
 // cases extends a smaller one.
 template <class T, class Case>
-void run_family(const Selection& selection, const std::string& primitive, const std::string& id, std::size_t cases,
-                Case (*make)(Random&), bool (*check)(FamilyTally&, const Case&), FamilyRun& run) {
+void run_family(const Selection& selection, const std::string& id, std::size_t cases, Case (*make)(Random&),
+                bool (*check)(FamilyTally&, const Case&), FamilyRun& run) {
+  const std::string primitive = id.substr(0, id.find('/'));
   const std::string precision = raykit_test::precision_name<T>();
   if (!selection.wants_family(primitive, id) || !selection.wants_precision(precision)) return;
   FamilyTally tally(selection, primitive, id, precision);
@@ -159,40 +160,28 @@ void run_family(const Selection& selection, const std::string& primitive, const 
 
 template <class T>
 void run_precision(const Selection& selection, std::size_t cases, FamilyRun& run) {
-  using raykit_test::Random;
-  const auto triangle = [&](const char* id, families::TriangleCase<T> (*make)(Random&)) {
-    run_family<T>(selection, "triangle", id, cases, make, &check_triangle<T>, run);
-  };
-  triangle("triangle/generic", &families::triangle_generic<T, Random>);
-  triangle("triangle/edge", &families::triangle_edge<T, Random>);
-  triangle("triangle/vertex", &families::triangle_vertex<T, Random>);
-  triangle("triangle/coplanar", &families::triangle_coplanar<T, Random>);
-  triangle("triangle/parallel", &families::triangle_parallel<T, Random>);
-  triangle("triangle/bounds", &families::triangle_bounds<T, Random>);
-  triangle("triangle/extreme", &families::triangle_extreme_scale<T, Random>);
-  triangle("triangle/degenerate", &families::triangle_degenerate<T, Random>);
-  const auto sphere = [&](const char* id, families::SphereCase<T> (*make)(Random&)) {
-    run_family<T>(selection, "sphere", id, cases, make, &check_sphere<T>, run);
-  };
-  sphere("sphere/generic", &families::sphere_generic<T, Random>);
-  sphere("sphere/grazing", &families::sphere_grazing<T, Random>);
-  sphere("sphere/far", &families::sphere_far<T, Random>);
-  sphere("sphere/bounds", &families::sphere_bounds<T, Random>);
-  sphere("sphere/extreme", &families::sphere_extreme_and_degenerate<T, Random>);
-  const auto plane = [&](const char* id, families::PlaneCase<T> (*make)(Random&)) {
-    run_family<T>(selection, "plane", id, cases, make, &check_plane<T>, run);
-  };
-  plane("plane/generic", &families::plane_generic<T, Random>);
-  plane("plane/parallel", &families::plane_parallel<T, Random>);
-  plane("plane/bounds", &families::plane_bounds<T, Random>);
-  plane("plane/extreme", &families::plane_extreme_scale<T, Random>);
-  const auto polygon = [&](const char* id, families::PolygonCase<T> (*make)(Random&)) {
-    run_family<T>(selection, "polygon", id, cases, make, &check_polygon<T>, run);
-  };
-  polygon("polygon/generic", &families::polygon_generic<T, Random>);
-  polygon("polygon/edges", &families::polygon_edges_vertices<T, Random>);
-  polygon("polygon/coplanar", &families::polygon_coplanar<T, Random>);
-  polygon("polygon/degenerate", &families::polygon_degenerate<T, Random>);
+  const auto family = [&](const char* id, auto make, auto check) { run_family<T>(selection, id, cases, make, check, run); };
+  family("triangle/generic", &families::triangle_generic<T, Random>, &check_triangle<T>);
+  family("triangle/edge", &families::triangle_edge<T, Random>, &check_triangle<T>);
+  family("triangle/vertex", &families::triangle_vertex<T, Random>, &check_triangle<T>);
+  family("triangle/coplanar", &families::triangle_coplanar<T, Random>, &check_triangle<T>);
+  family("triangle/parallel", &families::triangle_parallel<T, Random>, &check_triangle<T>);
+  family("triangle/bounds", &families::triangle_bounds<T, Random>, &check_triangle<T>);
+  family("triangle/extreme", &families::triangle_extreme_scale<T, Random>, &check_triangle<T>);
+  family("triangle/degenerate", &families::triangle_degenerate<T, Random>, &check_triangle<T>);
+  family("sphere/generic", &families::sphere_generic<T, Random>, &check_sphere<T>);
+  family("sphere/grazing", &families::sphere_grazing<T, Random>, &check_sphere<T>);
+  family("sphere/far", &families::sphere_far<T, Random>, &check_sphere<T>);
+  family("sphere/bounds", &families::sphere_bounds<T, Random>, &check_sphere<T>);
+  family("sphere/extreme", &families::sphere_extreme_and_degenerate<T, Random>, &check_sphere<T>);
+  family("plane/generic", &families::plane_generic<T, Random>, &check_plane<T>);
+  family("plane/parallel", &families::plane_parallel<T, Random>, &check_plane<T>);
+  family("plane/bounds", &families::plane_bounds<T, Random>, &check_plane<T>);
+  family("plane/extreme", &families::plane_extreme_scale<T, Random>, &check_plane<T>);
+  family("polygon/generic", &families::polygon_generic<T, Random>, &check_polygon<T>);
+  family("polygon/edges", &families::polygon_edges_vertices<T, Random>, &check_polygon<T>);
+  family("polygon/coplanar", &families::polygon_coplanar<T, Random>, &check_polygon<T>);
+  family("polygon/degenerate", &families::polygon_degenerate<T, Random>, &check_polygon<T>);
 }
 
 }  // namespace

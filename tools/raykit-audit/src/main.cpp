@@ -28,7 +28,7 @@ namespace {
 using namespace raykit_audit;
 
 struct Options {
-  std::size_t cases = 2000;
+  std::size_t cases = 10000;
   std::string out = "audit";
   Selection selection;
   std::string mesh;  // empty: eight.off from the test data cache (tools/fetch-test-data.sh)

@@ -30,20 +30,30 @@ std::string ulp(double x) {
   return buffer;
 }
 
+// (method, precision) in first-seen order, float first.
 template <class Row>
 std::vector<std::pair<std::string, std::string>> method_precision_pairs(const std::vector<Row>& rows,
                                                                         const std::string& primitive) {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const std::string precision : {"float", "double"}) {
-    for (const Row& r : rows) {
-      const std::pair<std::string, std::string> key{r.method, precision};
-      if (r.primitive == primitive && r.precision == precision &&
-          std::find(pairs.begin(), pairs.end(), key) == pairs.end()) {
-        pairs.push_back(key);
-      }
-    }
+    const auto found = distinct(
+        rows, [](const Row& r) { return std::make_pair(r.method, r.precision); },
+        [&](const Row& r) { return r.primitive == primitive && r.precision == precision; });
+    pairs.insert(pairs.end(), found.begin(), found.end());
   }
   return pairs;
+}
+
+// The header and separator rows of a table whose first column is `first` and whose other
+// columns are "method (precision)", right-aligned numbers.
+std::string method_precision_header(const std::string& first,
+                                    const std::vector<std::pair<std::string, std::string>>& columns) {
+  std::string header = "| " + first + " |", separator = "|---|";
+  for (const auto& [method, precision] : columns) {
+    header += " " + method + " (" + precision + ") |";
+    separator += "---:|";
+  }
+  return header + "\n" + separator + "\n";
 }
 
 }  // namespace
@@ -100,17 +110,10 @@ std::string family_table(const AuditResults& results, const std::string& primiti
   const auto pairs = method_precision_pairs(results.families, primitive);
   if (pairs.empty()) return "";
   std::ostringstream out;
-  out << "| family |";
-  for (const auto& [method, precision] : pairs) out << " " << method << " (" << precision << ") |";
-  out << "\n|---|";
-  for (std::size_t k = 0; k < pairs.size(); ++k) out << "---:|";
-  out << "\n";
-  std::vector<std::string> families;
-  for (const FamilyResult& r : results.families) {
-    if (r.primitive == primitive && std::find(families.begin(), families.end(), r.family) == families.end()) {
-      families.push_back(r.family);
-    }
-  }
+  out << method_precision_header("family", pairs);
+  const std::vector<std::string> families = distinct(
+      results.families, [](const FamilyResult& r) { return r.family; },
+      [&](const FamilyResult& r) { return r.primitive == primitive; });
   for (const std::string& family : families) {
     out << "| " << family << " |";
     for (const auto& [method, precision] : pairs) {
@@ -126,19 +129,13 @@ std::string family_table(const AuditResults& results, const std::string& primiti
 
 std::string sweep_table(const AuditResults& results) {
   if (results.sweep.empty()) return "";
-  std::vector<std::pair<std::string, std::string>> columns;
+  const auto columns = distinct(
+      results.sweep, [](const SweepResult& r) { return std::make_pair(r.method, r.precision); },
+      [](const SweepResult&) { return true; });
   std::map<double, std::map<std::pair<std::string, std::string>, const SweepResult*>> rows;
-  for (const SweepResult& r : results.sweep) {
-    const std::pair<std::string, std::string> key{r.method, r.precision};
-    if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
-    rows[r.ratio][key] = &r;
-  }
+  for (const SweepResult& r : results.sweep) rows[r.ratio][{r.method, r.precision}] = &r;
   std::ostringstream out;
-  out << "| distance / radius |";
-  for (const auto& [method, precision] : columns) out << " " << method << " (" << precision << ") |";
-  out << "\n|---:|";
-  for (std::size_t k = 0; k < columns.size(); ++k) out << "---:|";
-  out << "\n";
+  out << method_precision_header("distance / radius", columns);
   for (const auto& [ratio, cells] : rows) {
     char label[32];
     std::snprintf(label, sizeof label, "%.3g", ratio);

@@ -1,8 +1,10 @@
 // The measurements of an audit run, as plain records: what the tables and charts are made of.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace raykit_audit {
@@ -53,5 +55,18 @@ struct LeakMapResult {
   std::size_t exact_leaks = 0;     // ... that exact lets through
   std::size_t leaking_pixels = 0;  // pixels with at least one Möller–Trumbore leak
 };
+
+// The distinct key_of(row) of the rows for which keep(row) holds, in first-seen order: the rows
+// and columns of a table or chart.
+template <class Row, class KeyOf, class Keep>
+auto distinct(const std::vector<Row>& rows, KeyOf key_of, Keep keep) {
+  std::vector<std::decay_t<decltype(key_of(rows.front()))>> keys;
+  for (const Row& row : rows) {
+    if (!keep(row)) continue;
+    auto key = key_of(row);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(std::move(key));
+  }
+  return keys;
+}
 
 }  // namespace raykit_audit

@@ -39,7 +39,7 @@ template <class T>
 void sweep(const Selection& selection, std::size_t offsets, std::vector<SweepResult>& results) {
   const std::string precision = raykit_test::precision_name<T>();
   if (!selection.wants_precision(precision)) return;
-  const int last_decade = std::is_same_v<T, float> ? 6 : 12;
+  const int last_decade = std::is_same_v<T, float> ? 7 : 14;
   constexpr int steps_per_decade = 4;
   for (int step = steps_per_decade; step <= last_decade * steps_per_decade; ++step) {
     const double ratio = std::pow(10.0, double(step) / steps_per_decade);
