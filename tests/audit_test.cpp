@@ -97,7 +97,7 @@ bool has_test_mesh() { return std::ifstream(raykit_test::test_data_directory("cg
 
 }  // namespace
 
-TEST_CASE("audit: a small run writes the report and charts; the exact rows are clean", "[oracle][watertight]") {
+TEST_CASE("audit: a small run writes the report and charts, and the exact rows are clean", "[oracle][watertight]") {
   const fs::path out = work_folder("small");
   const Outcome run = audit({"--cases", "200", "--leak-map-width", "128", "--out", out.string()});
   INFO(run.output);

@@ -63,8 +63,9 @@ std::string primitive_table(const AuditResults& results, const std::string& prim
   if (pairs.empty()) return "";
   const bool has_meshes = primitive == "triangle" || primitive == "polygon";
   std::ostringstream out;
-  out << "| method | precision | cases | disagreements | rate | leak rate | parity errors | worst t ulp | median t ulp |\n"
-      << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  out << "| method | precision | cases | disagreements | rate | leak rate | parity errors | worst t ulp | 99.9% t ulp | "
+         "median t ulp |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [method, precision] : pairs) {
     std::size_t cases = 0, disagreements = 0;
     bool exact = false;
@@ -85,11 +86,15 @@ std::string primitive_table(const AuditResults& results, const std::string& prim
       parity += r.parity_errors;
     }
     const raykit_test::ErrorSummary t = raykit_test::summarize(errors);
+    // the worst is often a hit whose exact t is 0, where one ulp is the smallest subnormal
+    std::sort(errors.begin(), errors.end());
+    const double p999 = errors.empty() ? 0 : errors[std::min(errors.size() - 1, errors.size() * 999 / 1000)];
     out << "| " << method << (exact ? " *" : "") << " | " << precision << " | " << cases << " | " << disagreements
         << " | " << rate(disagreements, cases) << " | "
         << (has_meshes && inside > 0 ? rate(leaks, inside) + " (" + std::to_string(leaks) + ")" : "n/a") << " | "
         << (has_meshes && rays > 0 ? rate(parity, rays) + " (" + std::to_string(parity) + ")" : "n/a") << " | "
-        << (errors.empty() ? "n/a" : ulp(t.worst)) << " | " << (errors.empty() ? "n/a" : ulp(t.median)) << " |\n";
+        << (errors.empty() ? "n/a" : ulp(t.worst)) << " | " << (errors.empty() ? "n/a" : ulp(p999)) << " | "
+        << (errors.empty() ? "n/a" : ulp(t.median)) << " |\n";
   }
   return out.str();
 }
@@ -137,8 +142,9 @@ std::string sweep_table(const AuditResults& results) {
   std::ostringstream out;
   out << method_precision_header("distance / radius", columns);
   for (const auto& [ratio, cells] : rows) {
+    if (std::abs(std::log10(ratio) - std::round(std::log10(ratio))) > 1e-9) continue;  // decades only
     char label[32];
-    std::snprintf(label, sizeof label, "%.3g", ratio);
+    std::snprintf(label, sizeof label, "1e%d", static_cast<int>(std::round(std::log10(ratio))));
     out << "| " << label << " |";
     for (const auto& key : columns) {
       const auto found = cells.find(key);
@@ -159,7 +165,8 @@ std::string markdown_report(const AuditResults& results) {
          "that hit no face. Parity errors: rays (from inside and outside) whose crossing count has the wrong "
          "parity; closed methods count a shared edge twice by design, only exact_half_open must have none. t "
          "error: in ulp of the precision against the oracle's correctly rounded t, over the hits both agree on "
-         "off the primitive's plane.\n\n";
+         "off the primitive's plane (where the exact t is 0, one ulp is the smallest subnormal: a t of 1e-16 there counts "
+         "as ~1e307 ulp, hence the astronomic worst values; the 99.9th percentile shows the bulk).\n\n";
   for (const std::string primitive : {"triangle", "sphere", "plane", "polygon"}) {
     const std::string table = primitive_table(results, primitive);
     if (table.empty()) continue;
@@ -177,7 +184,8 @@ std::string markdown_report(const AuditResults& results) {
   }
   if (const std::string table = sweep_table(results); !table.empty()) {
     out << "## Far/small sphere sweep\n\nMisclassified rays (hit/miss differs from the oracle) per distance/radius "
-           "ratio, closest approach swept from 0.5 r to 1.5 r.\n\n"
+           "ratio, closest approach swept from 0.5 r to 1.5 r (whole decades here; the chart has every quarter "
+           "decade).\n\n"
         << table << "\n";
   }
   if (results.leak_map) {
