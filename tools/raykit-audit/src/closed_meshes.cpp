@@ -76,7 +76,10 @@ void run_mesh(const Selection& selection, const SourceMesh& source, bool sphere_
   const TestMesh<T> mesh = raykit_test::snapped<T>(source);
   const std::size_t rays_per_origin = 50;
   const std::size_t origin_count = std::max<std::size_t>(1, (ray_count + rays_per_origin - 1) / rays_per_origin);
-  const std::uint64_t stream = raykit_test::family_id("audit/watertight/" + source.name + "/" + precision);
+  // the origins' generator (mesh_origins.hpp) takes its base seed from RAYKIT_ORACLE_SEED: --seed
+  // enters through the stream
+  const std::uint64_t stream =
+      raykit_test::family_id("audit/watertight/" + source.name + "/" + precision) ^ selection.seed;
   const std::vector<raykit_test::Origin> starts = raykit_test::origins(
       mesh, sphere_like, origin_count * 6 / 10, origin_count - origin_count * 6 / 10, stream);
   if (starts.size() != origin_count) {

@@ -1,5 +1,6 @@
 #include "families.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -132,6 +133,10 @@ bool check_polygon(FamilyTally& tally, const families::PolygonCase<T>& c) {
 template <class T, class Case>
 void run_family(const Selection& selection, const std::string& id, std::size_t cases, Case (*make)(Random&),
                 bool (*check)(FamilyTally&, const Case&), FamilyRun& run) {
+  const std::vector<std::string>& known = known_family_ids();
+  if (std::find(known.begin(), known.end(), id) == known.end()) {
+    throw std::logic_error("family " + id + " is missing from known_family_ids() (selection.cpp)");
+  }
   const std::string primitive = id.substr(0, id.find('/'));
   const std::string precision = raykit_test::precision_name<T>();
   if (!selection.wants_family(primitive, id) || !selection.wants_precision(precision)) return;

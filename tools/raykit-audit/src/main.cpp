@@ -99,7 +99,9 @@ int run(const Options& options, const std::string& command) {
     chart("disagreement_" + primitive + ".svg", disagreement_heatmap(primitive, results.families));
   }
   if (!results.sweep.empty()) chart("sphere_sweep.svg", sphere_sweep_chart(results.sweep));
-  if (!off_files.empty() && options.selection.wants_family("triangle", "")) {
+  // the leak map is Möller–Trumbore against exact on triangles in float
+  if (!off_files.empty() && options.selection.wants_family("triangle", "") &&
+      options.selection.wants_precision("float")) {
     progress("leak map of " + mesh_path);
     results.leak_map =
         render_leak_map(mesh_path, options.out + "/leak_map.png", options.leak_map_width, options.selection.seed);
