@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev                                 # tools/bench
   clang libclang-rt-14-dev libfuzzer-14-dev        # fuzzing and sanitizers
   libstb-dev libcli11-dev nlohmann-json3-dev       # raykit-cast (PNG, command line, scene files)
+  libglm-dev                                       # tools/bench: the glm::intersectRayTriangle anchor
 )
 
 if [ "$(id -u)" -eq 0 ]; then as_root=(); else as_root=(sudo); fi

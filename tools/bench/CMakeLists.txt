@@ -13,10 +13,26 @@ if(NOT benchmark_FOUND)
   message(STATUS "raykit: Google Benchmark not found, tools/bench skipped")
   return()
 endif()
+# The CGAL anchors compile once, in their own library: CGAL::CGAL's usage requirements
+# (-frounding-math among them) must not reach the raykit kernels being timed. Found here as
+# lib/oracle finds it (the top level includes CTest before, see lib/oracle/CMakeLists.txt).
+find_package(CGAL 5.5 REQUIRED)
+find_package(glm CONFIG REQUIRED)
+add_library(raykit_bench_cgal STATIC cgal_baselines.cpp)
+target_include_directories(raykit_bench_cgal PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(raykit_bench_cgal PUBLIC raykit::raykit PRIVATE CGAL::CGAL raykit_warnings)
+target_compile_definitions(raykit_bench_cgal PRIVATE CGAL_NDEBUG)
+# The same code generation as the benchmark binary it is linked into, so the anchors are fair.
+target_compile_options(raykit_bench_cgal PRIVATE -O3 -march=native
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
 add_executable(raykit-kernel-bench kernel_bench.cpp)
-target_link_libraries(raykit-kernel-bench PRIVATE raykit::raykit benchmark::benchmark)
+target_include_directories(raykit-kernel-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(raykit-kernel-bench PRIVATE raykit::raykit raykit_bench_cgal glm::glm benchmark::benchmark
+  raykit_warnings)
 target_compile_options(raykit-kernel-bench PRIVATE -O3 -march=native)
 
 add_executable(raykit-fallback-rate fallback_rate.cpp)
-target_link_libraries(raykit-fallback-rate PRIVATE raykit::raykit)
+target_include_directories(raykit-fallback-rate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(raykit-fallback-rate PRIVATE raykit::raykit raykit_warnings)
 target_compile_options(raykit-fallback-rate PRIVATE -O2)
