@@ -36,3 +36,12 @@ add_executable(raykit-fallback-rate fallback_rate.cpp)
 target_include_directories(raykit-fallback-rate PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(raykit-fallback-rate PRIVATE raykit::raykit raykit_warnings)
 target_compile_options(raykit-fallback-rate PRIVATE -O2)
+
+# The tooling end to end on a few cases (tools/bench/smoke_test.sh; never a timing test). The
+# bunny comes from the fixture mesh.fetch_bench_data of tests/CMakeLists.txt.
+if(BUILD_TESTING)
+  add_test(NAME bench.kernel_tools
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.sh $<TARGET_FILE:raykit-kernel-bench>
+            $<TARGET_FILE:raykit-fallback-rate> ${CMAKE_CURRENT_BINARY_DIR}/smoke_test_work)
+  set_tests_properties(bench.kernel_tools PROPERTIES FIXTURES_REQUIRED raykit_bench_data)
+endif()
