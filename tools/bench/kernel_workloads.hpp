@@ -163,7 +163,8 @@ std::vector<NamedWorkload<SphereCase<T>>> sphere_workloads(const ObjMesh& bunny,
   using Random = raykit_test::Random;
   std::vector<NamedWorkload<SphereCase<T>>> workloads;
   NamedWorkload<SphereCase<T>> camera{"camera", {}};
-  std::mt19937_64 random(seed);
+  // Its own stream: seeded like make_pairs, the offsets would repeat the camera's own draws.
+  std::mt19937_64 random(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (const auto& pair : detail::camera_pairs<T>(bunny, count, seed)) {
     const raykit::Vec3<T> centre = detail::centroid(pair.triangle);
