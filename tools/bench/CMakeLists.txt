@@ -1,4 +1,5 @@
-# Benchmarks (Google Benchmark): never run by ctest, never fail a build on timing.
+# Benchmarks (Google Benchmark): timings are never run by ctest and never fail a build (the
+# ctest bench.kernel_tools below only checks the tooling on a few cases).
 # -O3 -march=native on these binaries only (never on an exported target); raykit's
 # -ffp-contract=off still applies, so native FMA never changes a result.
 # The scene benchmark needs no Google Benchmark: plain timing of raykit::Scene on the bunny.
