@@ -282,6 +282,64 @@ template <class T>
                                                              positive_zero(u), positive_zero(v)}));
 }
 
+namespace detail {
+
+// The ray-only part of the watertight test: the permutation kx, ky, kz and the shear Sx, Sy, Sz.
+// A traversal that tests many triangles per ray may compute it once per ray (as Embree's ray
+// precalculation does) and call watertight_sheared for each triangle.
+template <class T>
+struct WatertightShear {
+  std::size_t kx, ky, kz;
+  T Sx, Sy, Sz;
+};
+
+template <class T>
+[[nodiscard]] WatertightShear<T> watertight_shear(const Vec3<T>& d) noexcept {
+  const std::size_t kz = dominant_axis(d);  // largest |d| component: the shear never divides by 0
+  std::size_t kx = (kz + 1) % 3;
+  std::size_t ky = (kx + 1) % 3;
+  if (d[kz] < 0) std::swap(kx, ky);  // a mirror (dir[kz] < 0) would flip the winding: undo it
+  return {kx, ky, kz, d[kx] / d[kz], d[ky] / d[kz], T(1) / d[kz]};
+}
+
+// The per-triangle part, for a shear computed from ray.dir.
+template <class T>
+[[nodiscard]] std::optional<TriangleHit<T>> watertight_sheared(const Ray<T>& ray, const WatertightShear<T>& shear,
+                                                               const Triangle<T>& tri, Cull cull) noexcept {
+  const std::size_t kx = shear.kx, ky = shear.ky, kz = shear.kz;
+  const T Sx = shear.Sx, Sy = shear.Sy, Sz = shear.Sz;
+  // The vertices relative to the origin as arrays: the permuted components are indexed loads,
+  // where Vec3::operator[] with run-time indices compiles to compare-and-branch chains.
+  const auto relative = [&ray](const Vec3<T>& p) {
+    return std::array<T, 3>{p.x - ray.origin.x, p.y - ray.origin.y, p.z - ray.origin.z};
+  };
+  const std::array<T, 3> A = relative(tri.a), B = relative(tri.b), C = relative(tri.c);
+  // Shear so the ray becomes the +z axis through (0, 0): its hit is decided in the xy plane.
+  const T Ax = A[kx] - Sx * A[kz], Ay = A[ky] - Sy * A[kz];
+  const T Bx = B[kx] - Sx * B[kz], By = B[ky] - Sy * B[kz];
+  const T Cx = C[kx] - Sx * C[kz], Cy = C[ky] - Sy * C[kz];
+  // Edge functions: twice the signed areas of the sheared triangles (o,b,c), (o,c,a), (o,a,b).
+  const T U = Cx * By - Cy * Bx;
+  const T V = Ax * Cy - Ay * Cx;
+  const T W = Bx * Ay - By * Ax;
+  const T Az = Sz * A[kz], Bz = Sz * B[kz], Cz = Sz * C[kz];
+  if (U == 0 || V == 0 || W == 0) {
+    // A zero may be the rounding of a tiny nonzero determinant (the products rounded to the
+    // same value, or underflowed); recompute all three wider so the signs used together come
+    // from one precision. A nonzero result in either precision has the true sign of the
+    // determinant of the rounded sheared coordinates (rounding is monotone), and a zero is
+    // accepted as on the edge, so a neighbour that did not fall back still agrees.
+    using Wide = wider_t<T>;
+    const Wide wAx = Ax, wAy = Ay, wBx = Bx, wBy = By, wCx = Cx, wCy = Cy;
+    return valid_hit(ray, tri,
+                     watertight_finish<T, Wide>(ray, cull, wCx * wBy - wCy * wBx, wAx * wCy - wAy * wCx,
+                                                wBx * wAy - wBy * wAx, Az, Bz, Cz));
+  }
+  return valid_hit(ray, tri, watertight_finish<T, T>(ray, cull, U, V, W, Az, Bz, Cz));
+}
+
+}  // namespace detail
+
 // Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013. The ray is
 // mapped to the +z axis by a permutation and a shear (kz = dominant axis of |dir|, kx, ky the
 // next two, swapped when dir[kz] < 0 so the winding survives the mirror); the vertices relative
@@ -302,40 +360,7 @@ template <class T>
                                                       Cull cull = Cull::none) noexcept {
   // is_valid(ray) and is_hittable(tri) are checked only for a hit about to be returned (see
   // detail::valid_hit).
-  const Vec3<T>& d = ray.dir;
-  const std::size_t kz = dominant_axis(d);  // largest |d| component: the shear never divides by 0
-  std::size_t kx = (kz + 1) % 3;
-  std::size_t ky = (kx + 1) % 3;
-  if (d[kz] < 0) std::swap(kx, ky);  // a mirror (dir[kz] < 0) would flip the winding: undo it
-  const T Sx = d[kx] / d[kz];
-  const T Sy = d[ky] / d[kz];
-  const T Sz = T(1) / d[kz];
-  const Vec3<T> A = tri.a - ray.origin;
-  const Vec3<T> B = tri.b - ray.origin;
-  const Vec3<T> C = tri.c - ray.origin;
-  // Shear so the ray becomes the +z axis through (0, 0): its hit is decided in the xy plane.
-  const T Ax = A[kx] - Sx * A[kz], Ay = A[ky] - Sy * A[kz];
-  const T Bx = B[kx] - Sx * B[kz], By = B[ky] - Sy * B[kz];
-  const T Cx = C[kx] - Sx * C[kz], Cy = C[ky] - Sy * C[kz];
-  // Edge functions: twice the signed areas of the sheared triangles (o,b,c), (o,c,a), (o,a,b).
-  const T U = Cx * By - Cy * Bx;
-  const T V = Ax * Cy - Ay * Cx;
-  const T W = Bx * Ay - By * Ax;
-  const T Az = Sz * A[kz], Bz = Sz * B[kz], Cz = Sz * C[kz];
-  if (U == 0 || V == 0 || W == 0) {
-    // A zero may be the rounding of a tiny nonzero determinant (the products rounded to the
-    // same value, or underflowed); recompute all three wider so the signs used together come
-    // from one precision. A nonzero result in either precision has the true sign of the
-    // determinant of the rounded sheared coordinates (rounding is monotone), and a zero is
-    // accepted as on the edge, so a neighbour that did not fall back still agrees.
-    using Wide = detail::wider_t<T>;
-    const Wide wAx = Ax, wAy = Ay, wBx = Bx, wBy = By, wCx = Cx, wCy = Cy;
-    return detail::valid_hit(ray, tri,
-                             detail::watertight_finish<T, Wide>(ray, cull, wCx * wBy - wCy * wBx,
-                                                                wAx * wCy - wAy * wCx,
-                                                                wBx * wAy - wBy * wAx, Az, Bz, Cz));
-  }
-  return detail::valid_hit(ray, tri, detail::watertight_finish<T, T>(ray, cull, U, V, W, Az, Bz, Cz));
+  return detail::watertight_sheared(ray, detail::watertight_shear(ray.dir), tri, cull);
 }
 
 // The seed's method: intersect the plane of the triangle (plane_from_points and the naive
