@@ -1,15 +1,19 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
-# One Catch2 executable per test file; test files mirror headers (tests/triangle_test.cpp
-# for include/raykit/triangle.hpp).
-file(GLOB raykit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# One Catch2 executable per test file; test files mirror headers (tests/triangle_test.cpp for
+# include/raykit/triangle.hpp, tests/triangle/watertight_test.cpp for
+# include/raykit/triangle/watertight.hpp, whose target is triangle_watertight_test).
+file(GLOB raykit_test_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cpp)
 # cast_test and audit_test run the raykit-cast and raykit-audit binaries: only with the tools.
 if(NOT RAYKIT_BUILD_TOOLS)
   list(FILTER raykit_test_sources EXCLUDE REGEX "/(cast|audit)_test\\.cpp$")
 endif()
 foreach(source IN LISTS raykit_test_sources)
-  get_filename_component(name ${source} NAME_WE)
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "\\.cpp$" "" name "${relative}")
+  string(REPLACE "/" "_" name "${name}")
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE raykit::raykit raykit_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
