@@ -10,6 +10,9 @@ else()
 endif()
 option(RAYKIT_BUILD_TESTS "Build raykit's tests" ${raykit_is_top_level})
 option(RAYKIT_BUILD_TOOLS "Build raykit's tools and examples" ${raykit_is_top_level})
+# The benchmarks (tools/bench: Google Benchmark, the CGAL and Embree anchors) are tools, but the
+# sanitizer build of CI leaves them out: they time code, and their anchors are slow to compile.
+option(RAYKIT_BUILD_BENCH "Build raykit's benchmarks (with the tools)" ${raykit_is_top_level})
 option(RAYKIT_BUILD_FUZZ "Build raykit's fuzz targets (libFuzzer needs clang++)" ${raykit_is_top_level})
 option(RAYKIT_BUILD_LIBS
   "Build the compiled parts raykit::mesh (OpenMesh), raykit::scene (Embree, TBB), raykit::image"
