@@ -1,0 +1,285 @@
+// raykit — polygon method `exact`: every decision an exact sign, the closed boundary.
+//
+// With the exact inputs (float widened to double) v_0 .. v_{m-1}, o + t d and [tmin, tmax], and
+// N = sum_{i=1}^{m-2} (v_i - v_0) x (v_{i+1} - v_0) exactly (Newell's normal):
+//   N == 0, fewer than 3 vertices, a null pointer or a non-finite vertex: a miss;
+//   N·d != 0: a hit iff t* = N·(v_0 - o) / N·d lies in [tmin, tmax] and the ray's line meets
+//     the closed even-odd region of the polygon seen along d (for planar input: o + t* d lies
+//     in the closed polygon);
+//   N·d == 0, N·(v_0 - o) != 0: parallel, off the plane: a miss;
+//   N·d == 0, N·(v_0 - o) == 0 (the ray lies in the plane): the smallest t in [tmin, tmax] at
+//     which the ray meets the closed even-odd polygon in the exact dominant projection of N.
+// t: within 2 ulp of the correctly rounded exact t* or contact parameter; a bound when t* is
+// exactly that bound; tmin when the coplanar ray starts inside; a t whose rounding overflows T
+// is a miss. The CGAL oracle (lib/oracle) implements the same definition.
+// Proof: docs/proofs/polygon-exact.md#definition
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "raykit/exact/double_double.hpp"
+#include "raykit/exact/fan_sum.hpp"
+#include "raykit/exact/predicates.hpp"
+#include "raykit/exact/sign.hpp"
+
+#include "raykit/methods.hpp"
+#include "raykit/plane.hpp"
+#include "raykit/polygon/even_odd.hpp"
+#include "raykit/polygon/types.hpp"
+#include "raykit/projection.hpp"
+#include "raykit/ray.hpp"
+#include "raykit/vec.hpp"
+
+namespace raykit {
+
+namespace detail {
+
+// The fan sum over the polygon's vertices of polynomial(v_0, v_i, v_{i+1}, extra...)
+// (exact_arithmetic::FanSum; the extras are referenced, not copied).
+template <class T, class Polynomial, class... Extra>
+[[nodiscard]] auto fan_sum(const PolygonView<T>& polygon, const Polynomial& polynomial,
+                           const Extra&... extra) noexcept {
+  return exact_arithmetic::FanSum<T, Polynomial, Extra...>(polygon.vertices, polygon.count,
+                                                           polynomial, extra...);
+}
+
+// The coordinate of v - o across the direction, (d x (v - o))[axis] = d_{axis+1} (v - o)_{axis+2}
+// - d_{axis+2} (v - o)_{axis+1}: with axis running over the two axes other than one where d is
+// nonzero, the two coordinates of the projection along d (the plane of the ray's line seen
+// end-on, the line itself at the origin).
+struct AcrossDirection {
+  template <class N>
+  auto operator()(const N& o1, const N& o2, const N& v1, const N& v2, const N& d1,
+                  const N& d2) const {
+    return d1 * (v2 - o2) - d2 * (v1 - o1);
+  }
+};
+
+// Whether the line o + s d meets the closed even-odd region of the polygon seen along d: the
+// closed even-odd test of the origin among the vertex images ((d x (v - o))[a], (d x (v - o))[b]),
+// (a, b, c) cyclic, d_c != 0. The turns are sign(d_c) times the ray-edge triple products
+// (ray_edge_sign), the vertical and along signs degree-2 minors (AcrossDirection).
+// Proof: docs/proofs/polygon-exact.md#containment-along-the-ray
+template <class T>
+[[nodiscard]] bool line_passes_through(const PolygonView<T>& polygon, const Vec3<double>& o,
+                                       const Vec3<double>& d) noexcept {
+  const std::size_t c = dominant_axis(d);
+  const std::size_t a = (c + 1) % 3, b = (c + 2) % 3;
+  const int d_c_sign = d[c] > 0 ? 1 : -1;
+  const auto across = [&](std::size_t i, std::size_t axis) {
+    const Vec3<double> v = convert<double>(polygon.vertices[i]);
+    const std::size_t next = (axis + 1) % 3, after = (axis + 2) % 3;
+    return exact_arithmetic::sign_of(AcrossDirection{}, o[next], o[after], v[next], v[after],
+                                     d[next], d[after]);
+  };
+  return even_odd_contains(
+      polygon.count, [&](std::size_t i) { return across(i, b); },
+      [&](std::size_t i, std::size_t j) {
+        return d_c_sign * exact_arithmetic::ray_edge_sign(o, d, convert<double>(polygon.vertices[i]),
+                                                          convert<double>(polygon.vertices[j]));
+      },
+      [&](std::size_t i) { return across(i, a); }, closed);
+}
+
+// The exact dominant axis of the exact Newell normal N (largest |N_k|, ties to the lower axis,
+// as dominant_axis), given the exact signs of its components; |N_a| vs |N_b| is the sign of the
+// fan sum of sign(N_a) n_i[a] - sign(N_b) n_i[b].
+template <class T>
+[[nodiscard]] std::size_t exact_dominant_axis(const PolygonView<T>& polygon,
+                                              const std::array<int, 3>& component_signs) noexcept {
+  const auto at_least = [&](std::size_t a, std::size_t b) {  // |N_a| >= |N_b|
+    if (component_signs[b] == 0) return true;
+    if (component_signs[a] == 0) return false;
+    const double sign_a = component_signs[a], sign_b = component_signs[b];
+    const auto difference = [a, b, sign_a, sign_b](const auto& v0, const auto& vi, const auto& vj) {
+      const auto n = exact_arithmetic::polynomials::TriangleNormal{}(v0, vi, vj);
+      return sign_a * n[a] - sign_b * n[b];
+    };
+    return fan_sum(polygon, difference).sign() >= 0;
+  };
+  if (at_least(0, 1) && at_least(0, 2)) return 0;
+  return at_least(1, 2) ? 1 : 2;
+}
+
+// The ray lying in the polygon's plane, in the dominant projection (axis `dropped`) of the exact
+// Newell normal: the smallest t in [tmin, tmax] at which o2 + t d2 lies in the closed even-odd
+// polygon: tmin if that point is in it, else the first contact with an edge, compared exactly;
+// none if there is no contact up to tmax. t: tmin, or the contact's quotient from value_of and
+// divide_rounded, clamped. Proof: docs/proofs/polygon-exact.md#coplanar-rays
+template <class T>
+[[nodiscard]] std::optional<T> coplanar_first_contact(const Ray<T>& ray,
+                                                      const PolygonView<T>& polygon,
+                                                      std::size_t dropped) noexcept {
+  const DominantProjection projection{dropped};
+  const std::size_t m = polygon.count;
+  const auto vertex = [&](std::size_t i) { return projection(convert<double>(polygon.vertices[i])); };
+  const Vec2<double> o = projection(convert<double>(ray.origin));
+  const Vec2<double> d = projection(convert<double>(ray.dir));
+
+  double largest_coordinate = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2<double> p = vertex(i);
+    largest_coordinate = std::max({largest_coordinate, std::abs(p.x), std::abs(p.y)});
+  }
+  // No point of the polygon's bounding box lies beyond `reach` along the line: bounds beyond it
+  // compare by their sign, without evaluating t d2.
+  const double reach = 2 * (largest_coordinate + std::max(std::abs(o.x), std::abs(o.y))) /
+                       std::max(std::abs(d.x), std::abs(d.y));
+  // An infinite bound is always beyond, also when reach itself overflowed to infinity (a vertex
+  // near DBL_MAX): the point at t = -inf is in no bounded polygon.
+  const auto beyond = [&](double t) { return std::isinf(t) || !(std::abs(t) <= reach); };
+
+  // The contact of the ray's line with line pq: numerator, denominator and comparisons.
+  const auto numerator = [](const auto& p, const auto& q, const auto& origin) {
+    return (p.x - origin.x) * (q.y - p.y) - (p.y - origin.y) * (q.x - p.x);
+  };
+  const auto denominator = [](const auto& p, const auto& q, const auto& direction) {
+    return direction.x * (q.y - p.y) - direction.y * (q.x - p.x);
+  };
+  const auto numerator_minus_t_denominator = [&](const auto& p, const auto& q, const auto& origin,
+                                                 const auto& direction, const auto& t) {
+    return numerator(p, q, origin) - t * denominator(p, q, direction);
+  };
+  struct Contact {
+    Vec2<double> p, q;
+    int denominator_sign;
+  };
+  // sign(t - contact) for a bound t.
+  const auto bound_versus = [&](double t, const Contact& contact) {
+    if (beyond(t)) return t > 0 ? 1 : -1;
+    return -contact.denominator_sign *
+           exact_arithmetic::sign_of(numerator_minus_t_denominator, contact.p, contact.q, o, d, t);
+  };
+
+  // Is the point at tmin in the closed polygon?
+  if (!beyond(ray.tmin)) {
+    const double t = ray.tmin;
+    const auto coordinate_minus_point = [](const auto& p, const auto& origin, const auto& direction,
+                                           const auto& parameter) {
+      return p - origin - parameter * direction;
+    };
+    const bool inside = even_odd_contains(
+        m,
+        [&](std::size_t i) {
+          return exact_arithmetic::sign_of(coordinate_minus_point, vertex(i).y, o.y, d.y, t);
+        },
+        [&](std::size_t i, std::size_t j) {
+          // orient2d(p_i, p_j, X) = cross(p_j - p_i, X - p_i), X = o2 + t d2.
+          const auto orientation = [](const auto& p, const auto& q, const auto& origin,
+                                      const auto& direction, const auto& parameter) {
+            return (q.x - p.x) * (origin.y - p.y) - (q.y - p.y) * (origin.x - p.x) +
+                   parameter * ((q.x - p.x) * direction.y - (q.y - p.y) * direction.x);
+          };
+          return exact_arithmetic::sign_of(orientation, vertex(i), vertex(j), o, d, t);
+        },
+        [&](std::size_t i) {
+          return exact_arithmetic::sign_of(coordinate_minus_point, vertex(i).x, o.x, d.x, t);
+        },
+        closed);
+    if (inside) return positive_zero(ray.tmin);
+  }
+
+  // The line's side of each vertex: sign(cross(d2, p - o2)).
+  const auto side = [&](std::size_t i) {
+    const auto cross_direction = [](const auto& p, const auto& origin, const auto& direction) {
+      return direction.x * (p.y - origin.y) - direction.y * (p.x - origin.x);
+    };
+    return exact_arithmetic::sign_of(cross_direction, vertex(i), o, d);
+  };
+  std::optional<Vec2<double>> off_line;  // a vertex off the ray's line (exists: N_k != 0)
+  for (std::size_t i = 0; i < m && !off_line; ++i) {
+    if (side(i) != 0) off_line = vertex(i);
+  }
+  if (!off_line) return std::nullopt;
+
+  std::optional<Contact> first;
+  const auto consider = [&](const Vec2<double>& p, const Vec2<double>& q) {
+    const Contact contact{p, q, exact_arithmetic::sign_of(denominator, p, q, d)};
+    if (bound_versus(ray.tmin, contact) >= 0) return;  // not after tmin
+    if (first) {
+      const auto earlier = [&](const auto& p1, const auto& q1, const auto& p2, const auto& q2,
+                               const auto& origin, const auto& direction) {
+        return numerator(p1, q1, origin) * denominator(p2, q2, direction) -
+               numerator(p2, q2, origin) * denominator(p1, q1, direction);
+      };
+      const int order = contact.denominator_sign * first->denominator_sign *
+                        exact_arithmetic::sign_of(earlier, contact.p, contact.q, first->p,
+                                                  first->q, o, d);
+      if (order >= 0) return;
+    }
+    first = contact;
+  };
+  int previous_side = side(m - 1);
+  Vec2<double> previous = vertex(m - 1);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2<double> current = vertex(i);
+    const int current_side = side(i);
+    if (current_side == 0) consider(current, *off_line);
+    if (previous_side * current_side < 0) consider(previous, current);
+    previous_side = current_side;
+    previous = current;
+  }
+  if (!first || bound_versus(ray.tmax, *first) < 0) return std::nullopt;
+  constexpr double tolerance = exact_value_tolerance<T>;
+  const T t = exact_arithmetic::divide_rounded<T>(
+      exact_arithmetic::scaled_value_of(tolerance, numerator, first->p, first->q, o),
+      exact_arithmetic::scaled_value_of(tolerance, denominator, first->p, first->q, d));
+  if (!std::isfinite(t)) return std::nullopt;
+  return positive_zero(std::clamp(t, ray.tmin, ray.tmax));
+}
+
+}  // namespace detail
+
+// The definition at the top of this header, decided with exact signs only: N·d and
+// L(t) = N·(v_0 - o) - t N·d are fan sums over the fan of v_0 (exact_arithmetic::FanSum of the
+// predicates' NormalDot, PlaneNumerator and PlaneParameterCompare); t* is placed in [tmin, tmax]
+// by the plane's detail::linear_root_in_range (L has slope -N·d). O(count) predicates (O(count)
+// more for a coplanar ray); no allocation. Proof: docs/proofs/polygon-exact.md#decision
+template <class T>
+[[nodiscard]] std::optional<PolygonHit<T>> intersect(const Ray<T>& ray,
+                                                     const PolygonView<T>& polygon,
+                                                     exact_t) noexcept {
+  if (!is_valid(ray) || polygon.vertices == nullptr || polygon.count < 3) return std::nullopt;
+  for (std::size_t i = 0; i < polygon.count; ++i) {
+    if (!is_finite(polygon.vertices[i])) return std::nullopt;
+  }
+  namespace polynomials = exact_arithmetic::polynomials;
+  const Vec3<double> o = convert<double>(ray.origin);
+  const Vec3<double> d = convert<double>(ray.dir);
+  auto denominator = detail::fan_sum(polygon, polynomials::NormalDot{}, d);
+  auto numerator = detail::fan_sum(polygon, polynomials::PlaneNumerator{}, o);
+  const int denominator_sign = denominator.sign();
+  if (denominator_sign == 0) {
+    if (numerator.sign() != 0) return std::nullopt;  // parallel, off the plane
+    std::array<int, 3> component_signs{};
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const auto component = [axis](const auto& v0, const auto& vi, const auto& vj) {
+        return polynomials::TriangleNormal{}(v0, vi, vj)[axis];
+      };
+      component_signs[axis] = detail::fan_sum(polygon, component).sign();
+    }
+    if (component_signs == std::array<int, 3>{0, 0, 0}) return std::nullopt;  // zero area
+    const std::optional<T> t = detail::coplanar_first_contact(
+        ray, polygon, detail::exact_dominant_axis(polygon, component_signs));
+    if (!t) return std::nullopt;
+    return PolygonHit<T>{*t};
+  }
+  if (!detail::line_passes_through(polygon, o, d)) return std::nullopt;
+  const auto sign_at = [&](double t) {
+    if (t == 0) return numerator.sign();
+    return detail::fan_sum(polygon, polynomials::PlaneParameterCompare{}, o, d, t).sign();
+  };
+  const auto root = [&] {
+    constexpr double tolerance = detail::exact_value_tolerance<T>;
+    return detail::RationalParameter{numerator.value(tolerance), denominator.value(tolerance)};
+  };
+  const std::optional<T> t = detail::linear_root_in_range(ray, -denominator_sign, sign_at, root);
+  if (!t) return std::nullopt;
+  return PolygonHit<T>{*t};
+}
+
+}  // namespace raykit
