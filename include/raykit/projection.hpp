@@ -43,7 +43,7 @@ struct DominantProjection {
 
 // Twice the signed area of the 2-D triangle abc: the seed's short formula
 // (b_x - a_x)(c_y - a_y) - (c_x - a_x)(b_y - a_y); positive when abc is counter-clockwise.
-// Plain floating point (the exact sign comes with issue "exact").
+// Plain floating point; exact_arithmetic::orient2d (exact/predicates.hpp) is its exact sign.
 template <class T>
 [[nodiscard]] constexpr T orient2d(const Vec2<T>& a, const Vec2<T>& b, const Vec2<T>& c) noexcept {
   return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
