@@ -72,6 +72,8 @@ endif()
 # independent of raykit's expansion arithmetic. Nothing in include/ uses GMP.
 target_link_libraries(expansion_test PRIVATE gmpxx gmp)
 target_link_libraries(predicates_test PRIVATE gmpxx gmp)
+target_link_libraries(exact_long_accumulator_test PRIVATE gmpxx gmp)
+target_link_libraries(exact_fan_sum_test PRIVATE gmpxx gmp)
 
 # The suites that compare raykit against the CGAL exact oracle (lib/oracle). The oracle's own
 # self-test re-derives answers with GMP rationals (gmpxx) rounded by MPFR; the [watertight]

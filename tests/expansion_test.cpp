@@ -18,6 +18,7 @@
 #include "raykit/exact/expansion.hpp"
 #include "raykit/exact/filtered.hpp"
 #include "raykit/exact/filtered_double_double.hpp"
+#include "support/exact_rational.hpp"
 #include "support/rational.hpp"
 
 namespace ea = raykit::exact_arithmetic;
@@ -26,34 +27,11 @@ using ea::Expansion;
 using ea::Filtered;
 using raykit_test::RandomDoubles;
 using raykit_test::rational;
+using raykit_test::times_power_of_two;
+using raykit_test::unbounded_rational;
+using raykit_test::value;
 
 namespace {
-
-template <std::size_t N>
-mpq_class value(const Expansion<N>& e) {
-  mpq_class sum = 0;
-  for (std::size_t i = 0; i < e.size(); ++i) sum += rational(e[i]);
-  return sum;
-}
-
-mpq_class value(const DoubleDouble& x) { return rational(x.hi) + rational(x.lo); }
-
-mpq_class unbounded_rational(const ea::UnboundedDouble& x) {
-  mpq_class result = rational(x.significand());
-  if (x.exponent() >= 0) {
-    mpq_mul_2exp(result.get_mpq_t(), result.get_mpq_t(), static_cast<unsigned long>(x.exponent()));
-  } else {
-    mpq_div_2exp(result.get_mpq_t(), result.get_mpq_t(), static_cast<unsigned long>(-x.exponent()));
-  }
-  return result;
-}
-
-template <std::size_t N>
-mpq_class value(const Expansion<N, ea::UnboundedDouble>& e) {
-  mpq_class sum = 0;
-  for (std::size_t i = 0; i < e.size(); ++i) sum += unbounded_rational(e[i]);
-  return sum;
-}
 
 // Exponent of the highest and of the lowest set bit of a nonzero finite double.
 int highest_bit(double x) { return std::ilogb(x); }
@@ -577,19 +555,6 @@ TEST_CASE("FilteredDoubleDouble bounds always contain the exact value and are ti
 }
 
 namespace {
-
-mpq_class times_power_of_two(mpq_class x, int exponent) {
-  if (exponent >= 0) {
-    mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<unsigned long>(exponent));
-  } else {
-    mpq_div_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<unsigned long>(-exponent));
-  }
-  return x;
-}
-
-mpq_class value(const ea::ScaledDoubleDouble& x) {
-  return times_power_of_two(value(x.significand), x.exponent);
-}
 
 // A double of any magnitude: subnormal, tiny, ordinary or huge.
 double any_magnitude(RandomDoubles& random) {
