@@ -17,10 +17,7 @@
 #include "support/ulp.hpp"
 
 using raykit::intersect;
-using raykit::PolygonView;
-using raykit::Ray;
-using raykit::Vec3;
-using namespace raykit_test::polygon_cases;
+using namespace raykit_test::polygon_cases;  // with raykit::PolygonView, Ray and Vec3
 
 namespace {
 

@@ -6,9 +6,10 @@
 //                 with the half-open rule: a point on an edge or vertex shared by polygons that
 //                 tile a region belongs to exactly one (polygon/projected.hpp);
 //   triangulated  the same plane hit and t, ear clipping (a fan for convex input), closed
-//                 triangles: the boundary and every internal diagonal are inside
-//                 (polygon/triangulated.hpp, also triangulate());
+//                 triangles: the boundary and every internal diagonal are inside; non-simple
+//                 input gets the crossings test (polygon/triangulated.hpp, also triangulate());
 //   exact         exact decisions, boundary included, t within 2 ulp (polygon/exact.hpp).
+// `projected` and `exact` share one even-odd traversal with a boundary policy (polygon/even_odd.hpp).
 // Zero-area polygons never hit: fewer than 3 vertices, a null pointer, a non-finite vertex, or
 // a zero (exactly, for `exact`) or non-finite Newell normal (collinear or coincident vertices,
 // and a self-intersecting polygon whose oppositely wound lobes cancel, such as a symmetric

@@ -17,10 +17,7 @@
 #include "raykit/polygon/triangulated.hpp"
 
 using raykit::intersect;
-using raykit::PolygonView;
-using raykit::Ray;
-using raykit::Vec3;
-using namespace raykit_test::polygon_cases;
+using namespace raykit_test::polygon_cases;  // with raykit::PolygonView, Ray and Vec3
 
 TEMPLATE_TEST_CASE("polygon: points on internal diagonals are inside (triangulated)", "[special]",
                    float, double) {

@@ -1,7 +1,8 @@
 // raykit — polygon method `triangulated`: the fast methods' plane hit, then ear clipping in the
 // dominant projection (Meisters 1975; Eberly, "Triangulation by Ear Clipping"), a fan for convex
-// input, and closed triangles: the whole boundary and every internal diagonal are inside. Also
-// triangulate(), the same triangles as index triples.
+// input, and closed triangles: the whole boundary and every internal diagonal are inside
+// (non-simple input: the crossings test of `projected`). Also triangulate(), the same triangles
+// as index triples.
 #pragma once
 
 #include <array>
