@@ -1,7 +1,8 @@
-// raykit::scene internals — Morton order of triangle centroids (see clusters.hpp).
+// raykit::scene internals — a mesh's clusters and the Morton order of triangle centroids (clusters.hpp).
 #include "clusters.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -52,5 +53,33 @@ std::vector<std::uint32_t> morton_order(const std::vector<Vec3<double>>& centroi
   for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
   return order;
 }
+
+template <class T>
+Clusters cluster_triangles(const TriangleMesh<T>& mesh) {
+  std::vector<Vec3<double>> centroids;
+  centroids.reserve(mesh.triangles.size());
+  for (const std::array<std::uint32_t, 3>& corners : mesh.triangles) {
+    const Vec3<double> a = convert<double>(mesh.positions[corners[0]]), b = convert<double>(mesh.positions[corners[1]]),
+                       c = convert<double>(mesh.positions[corners[2]]);
+    centroids.push_back((a + b + c) / 3.0);
+  }
+  Clusters clusters{morton_order(centroids), {}};
+  const std::vector<std::uint32_t>& order = clusters.order;
+  clusters.boxes.reserve(cluster_count(order.size()));
+  for (std::size_t begin = 0; begin < order.size(); begin += triangles_per_cluster) {
+    Box box = empty_box();
+    const std::size_t end = std::min(begin + triangles_per_cluster, order.size());
+    for (std::size_t slot = begin; slot < end; ++slot) {
+      for (const std::uint32_t vertex : mesh.triangles[order[slot]]) {
+        extend(box, convert<double>(mesh.positions[vertex]));
+      }
+    }
+    clusters.boxes.push_back(box);
+  }
+  return clusters;
+}
+
+template Clusters cluster_triangles(const TriangleMesh<float>&);
+template Clusters cluster_triangles(const TriangleMesh<double>&);
 
 }  // namespace raykit::scene_detail

@@ -10,27 +10,33 @@
 #include <cstdint>
 #include <vector>
 
+#include "embree_space.hpp"
+#include "raykit/triangle_mesh.hpp"
 #include "raykit/vec.hpp"
 
 namespace raykit::scene_detail {
 
-// Measured (raykit-scene-bench, tools/bench/scene/, 384^2 primary rays on the 69,666-triangle
-// Stanford bunny, 1 thread, best of 3, on a loaded 2-core machine), Mrays/s for C = 1 / 2 / 4 / 8 / 16:
-//   float  moller_trumbore 2.10 1.62 1.44 0.96 0.68   exact 1.59 1.14 0.76 0.53 0.34
-//   double moller_trumbore 2.22 1.65 1.23 0.96 0.70   exact 1.06 0.80 0.61 0.45 0.31
-// (watertight and exact_half_open alike; embree_native does not use clusters). One triangle
-// per primitive is fastest: a callback costs less than a triangle test, and every triangle of a
-// visited cluster must be tested on the caller's full ray (narrowing its tmax to the best hit
-// could change the returned t, see scene.cpp), while Embree's vectorised box tests cull single
-// triangles first. The clustering stays, with C = 1, so the choice is one constant.
+// Triangles per cluster: 1 is the fastest of 1 to 16 on every kernel (docs/performance.md#cluster-size).
 inline constexpr std::size_t triangles_per_cluster = 1;
-
-// The indices 0 .. centroids.size() - 1 sorted by the Morton code of each centroid within the
-// centroids' bounding box (10 bits per axis; ties by index, so the order is deterministic).
-[[nodiscard]] std::vector<std::uint32_t> morton_order(const std::vector<Vec3<double>>& centroids);
 
 [[nodiscard]] constexpr std::size_t cluster_count(std::size_t triangles) noexcept {
   return (triangles + triangles_per_cluster - 1) / triangles_per_cluster;
 }
+
+// A mesh's triangles in clusters: cluster k holds the triangles order[k C .. (k + 1) C)
+// (C = triangles_per_cluster; the last cluster may hold fewer).
+struct Clusters {
+  std::vector<std::uint32_t> order;  // a permutation of the mesh's triangle indices
+  std::vector<Box> boxes;            // per cluster, in world coordinates, exact (vertex coordinates widened)
+};
+
+// The clusters of a mesh whose indices are valid: its triangles in the Morton order of their
+// centroids (morton_order), cut into runs of triangles_per_cluster. T is float or double.
+template <class T>
+[[nodiscard]] Clusters cluster_triangles(const TriangleMesh<T>& mesh);
+
+// The indices 0 .. centroids.size() - 1 sorted by the Morton code of each centroid within the
+// centroids' bounding box (10 bits per axis; ties by index, so the order is deterministic).
+[[nodiscard]] std::vector<std::uint32_t> morton_order(const std::vector<Vec3<double>>& centroids);
 
 }  // namespace raykit::scene_detail

@@ -4,15 +4,15 @@
 // are clusters of triangles (clusters.hpp), a sphere or a polygon is a geometry with one
 // primitive; with embree_native a mesh is Embree's own triangle geometry instead. Planes are
 // unbounded and are tested outside Embree in every query. Embree geometry ids are the ids add()
-// returns (rtcAttachGeometryByID), so planes leave gaps.
+// returns (rtcAttachGeometryByID), so planes leave gaps. Each kind is one type with its own
+// decide, normal_at, world_box and primitive_count (geometry_kinds.hpp), reached by std::visit.
 //
-// A query passes the caller's ray to the callbacks in a QueryContext, which extends
-// RTCIntersectContext (Embree hands the very pointer given to rtcIntersect1 / rtcOccluded1 to
-// every callback). The callbacks decide on that ray, never on Embree's float copy, and keep the
-// answer in the context: the closest candidate by (t, geometry, primitive), any hit, or every
-// hit. Embree's tfar only steers the traversal: after an accepted hit it becomes an upper bound
-// (rounded up, with margins: EmbreeRay::far_parameter, search_bound) of the parameters at which
-// any primitive could still produce a hit at a t <= the best t, so ties are still visited and
+// A query passes the caller's ray to the callbacks in a QueryContext (query_context.hpp). The
+// callbacks decide on that ray, never on Embree's float copy, and keep the answer in the
+// context: the closest candidate by (t, geometry, primitive), any hit, or every hit. Embree's
+// tfar only steers the traversal: after an accepted hit it becomes an upper bound (rounded up,
+// with margins: EmbreeRay::far_parameter, search_bound) of the parameters at which any
+// primitive could still produce a hit at a t <= the best t, so ties are still visited and
 // resolved by the smaller (geometry, primitive). embree_space.hpp proves that the float ray
 // visits every primitive the caller's ray can hit.
 #include "raykit/scene.hpp"
@@ -27,7 +27,6 @@
 #include <new>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <type_traits>
 #include <variant>
 
@@ -35,8 +34,9 @@
 #include "clusters.hpp"
 #include "embree_device.hpp"
 #include "embree_space.hpp"
+#include "geometry_kinds.hpp"
 #include "gradual_underflow.hpp"
-#include "kernel_methods.hpp"
+#include "query_context.hpp"
 #include "unit_vector.hpp"
 
 namespace raykit {
@@ -44,35 +44,6 @@ namespace raykit {
 namespace scene_detail {
 
 namespace {
-
-template <class T>
-struct MeshGeometry {
-  TriangleMesh<T> mesh;
-  std::vector<std::uint32_t> order;  // cluster k holds order[k C .. (k + 1) C), C = triangles_per_cluster
-  std::vector<Box> cluster_boxes;    // world boxes, exact (vertex coordinates widened)
-};
-
-template <class T>
-struct PolygonGeometry {
-  std::vector<Vec3<T>> vertices;
-  Box box;
-  std::optional<Vec3<T>> normal;  // unit Newell normal (nullopt: it rounds to zero)
-};
-
-template <class T>
-struct Geometry {
-  std::uint32_t id = 0;
-  std::variant<MeshGeometry<T>, Sphere<T>, Plane<T>, PolygonGeometry<T>> shape;
-  std::vector<RTCBounds> embree_bounds;  // per Embree primitive, in Embree space (commit)
-
-  [[nodiscard]] PrimitiveKind kind() const noexcept {
-    return static_cast<PrimitiveKind>(shape.index());  // the variant lists the kinds in order
-  }
-};
-static_assert(static_cast<int>(PrimitiveKind::triangle) == 0 && static_cast<int>(PrimitiveKind::sphere) == 1 &&
-              static_cast<int>(PrimitiveKind::plane) == 2 && static_cast<int>(PrimitiveKind::polygon) == 3);
-
-enum class Mode { closest, any, all };
 
 // The upper bound of the caller's parameters still worth visiting after a best hit at t. A
 // competitor that can still win returns t' <= t, or, for the exact methods' triangles, t' within
@@ -87,96 +58,6 @@ template <class T>
   constexpr double tiny = 4.0 * std::numeric_limits<T>::denorm_min();
   const double wide = t;
   return std::nextafter(wide + std::abs(wide) * slack + tiny, std::numeric_limits<double>::infinity());
-}
-
-template <class T>
-struct QueryContext : RTCIntersectContext {
-  QueryContext(const Ray<T>& ray_, Kernel kernel_, Mode mode_) noexcept
-      : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_),
-        closest(ray_, kernel_ == Kernel::exact || kernel_ == Kernel::exact_half_open) {
-    rtcInitIntersectContext(this);
-  }
-
-  // Records a hit (`triangle`: the triangle it is on, for a mesh hit); true when it changed the
-  // answer (a new best, the first hit, any hit for all_hits).
-  bool offer(const Candidate<T>& candidate, const Triangle<T>* triangle = nullptr) noexcept {
-    switch (mode) {
-      case Mode::closest:
-        try {
-          return closest.offer(candidate, triangle);
-        } catch (const std::bad_alloc&) {
-          out_of_memory = true;  // rethrown after the query: never through Embree's C frames
-          return false;
-        }
-      case Mode::any:
-        found = true;
-        return true;
-      case Mode::all:
-        try {
-          hits.push_back(candidate);
-        } catch (const std::bad_alloc&) {
-          out_of_memory = true;  // rethrown after the query: never through Embree's C frames
-        }
-        return true;
-    }
-    return false;
-  }
-  [[nodiscard]] bool done() const noexcept { return mode == Mode::any && found; }
-
-  const Ray<T>& ray;
-  Kernel kernel;
-  Mode mode;
-  EmbreeRay embree;
-  ClosestHit<T> closest;  // the closest mode's answer (closest_hit.hpp)
-  bool found = false;
-  std::vector<Candidate<T>> hits;
-  bool out_of_memory = false;
-
-};
-
-template <class T>
-[[nodiscard]] Triangle<T> triangle_of(const TriangleMesh<T>& mesh, std::uint32_t index) noexcept {
-  const std::array<std::uint32_t, 3>& corners = mesh.triangles[index];
-  return {mesh.positions[corners[0]], mesh.positions[corners[1]], mesh.positions[corners[2]]};
-}
-
-// Decides Embree primitive `primitive` of a bounded geometry on the caller's ray; true when the
-// context's answer changed.
-template <class T>
-bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T>& context) noexcept {
-  const Ray<T>& ray = context.ray;
-  bool changed = false;
-  const auto offer = [&](T t, std::uint32_t index, T b0, T b1, T b2, const Triangle<T>* triangle = nullptr) {
-    changed = context.offer(Candidate<T>{t, geometry.id, index, b0, b1, b2}, triangle) || changed;
-  };
-  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
-    const std::size_t begin = std::size_t{primitive} * triangles_per_cluster;
-    const std::size_t end = std::min(begin + triangles_per_cluster, mesh->order.size());
-    for (std::size_t slot = begin; slot < end && !context.done(); ++slot) {
-      const std::uint32_t index = mesh->order[slot];
-      const Triangle<T> triangle = triangle_of(mesh->mesh, index);
-      if (context.mode == Mode::any) {
-        if (triangle_hits(context.kernel, ray, triangle)) offer(0, index, 1, 0, 0);  // only "found" is read
-        continue;
-      }
-      const auto hit = triangle_hit(context.kernel, ray, triangle);
-      if (hit) offer(hit->t, index, hit->b0, hit->b1, hit->b2, &triangle);
-    }
-  } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
-    if (context.mode == Mode::all) {
-      for (const std::optional<T>& t : sphere_crossings(context.kernel, ray, *sphere)) {
-        if (t) offer(*t, 0, 1, 0, 0);
-      }
-    } else if (const auto hit = sphere_hit(context.kernel, ray, *sphere)) {
-      offer(hit->t, 0, 1, 0, 0);
-    }
-  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
-    const PolygonView<T> view{polygon->vertices.data(), polygon->vertices.size()};
-    if (const auto t = polygon_hit(context.kernel, ray, view)) offer(*t, 0, 1, 0, 0);
-  } else if (const auto* plane = std::get_if<Plane<T>>(&geometry.shape)) {
-    if (const auto t = plane_hit(context.kernel, ray, *plane)) offer(*t, 0, 1, 0, 0);
-  }
-  return changed;
 }
 
 // ---- Embree callbacks (C function pointers; they never throw) --------------------------------
@@ -239,51 +120,6 @@ void native_filter(const RTCFilterFunctionNArguments* args) {
   if (context.mode == Mode::all) args->valid[0] = 0;
 }
 
-// ---- hits ------------------------------------------------------------------------------------
-
-// The direction facing back along the ray: the normal of last resort for a hit whose own normal
-// rounds to zero (a triangle too thin for long double, a sphere hit computed at its centre).
-template <class T>
-[[nodiscard]] Vec3<T> facing_ray(const Ray<T>& ray) noexcept {
-  return unit_vector<T>(-convert<long double>(ray.dir)).value_or(Vec3<T>{0, 0, 1});
-}
-
-template <class T>
-[[nodiscard]] SceneHit<T> make_hit(const Geometry<T>& geometry, const Candidate<T>& candidate,
-                                   const Ray<T>& ray) noexcept {
-  using Wide = long double;
-  SceneHit<T> hit{candidate.t, candidate.geometry, candidate.primitive, candidate.b0, candidate.b1,
-                  candidate.b2, {}, {}, geometry.kind()};
-  // The fallback is computed only for a normal that rounds to zero, not for every hit.
-  const auto or_fallback = [&ray](const std::optional<Vec3<T>>& normal) { return normal ? *normal : facing_ray(ray); };
-  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
-    const Triangle<T> tri = triangle_of(mesh->mesh, candidate.primitive);
-    const Vec3<Wide> a = convert<Wide>(tri.a);
-    hit.geometric_normal =
-        or_fallback(unit_vector<T>(cross(convert<Wide>(tri.b) - a, convert<Wide>(tri.c) - a)));
-    hit.shading_normal = hit.geometric_normal;
-    if (!mesh->mesh.normals.empty()) {
-      const std::array<std::uint32_t, 3>& corners = mesh->mesh.triangles[candidate.primitive];
-      const auto weighted = [&](int corner, T weight) {
-        return static_cast<Wide>(weight) * convert<Wide>(mesh->mesh.normals[corners[corner]]);
-      };
-      const Vec3<Wide> interpolated = weighted(0, candidate.b0) + weighted(1, candidate.b1) + weighted(2, candidate.b2);
-      hit.shading_normal = unit_vector<T>(interpolated).value_or(hit.geometric_normal);
-    }
-    return hit;
-  }
-  if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
-    const Vec3<Wide> point = convert<Wide>(ray.origin) + static_cast<Wide>(candidate.t) * convert<Wide>(ray.dir);
-    hit.geometric_normal = or_fallback(unit_vector<T>(point - convert<Wide>(sphere->center)));
-  } else if (const auto* plane = std::get_if<Plane<T>>(&geometry.shape)) {
-    hit.geometric_normal = or_fallback(unit_vector<T>(plane->normal));
-  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
-    hit.geometric_normal = or_fallback(polygon->normal);
-  }
-  hit.shading_normal = hit.geometric_normal;
-  return hit;
-}
-
 // ---- validation --------------------------------------------------------------------------------
 
 [[noreturn]] void reject(const std::string& what, const std::string& problem) {
@@ -324,24 +160,6 @@ void validate(const TriangleMesh<T>& mesh) {
   }
 }
 
-template <class T>
-[[nodiscard]] Box world_box(const Geometry<T>& geometry) noexcept {
-  Box box = empty_box();
-  if (const auto* mesh = std::get_if<MeshGeometry<T>>(&geometry.shape)) {
-    for (const Box& cluster : mesh->cluster_boxes) extend(box, cluster);
-  } else if (const auto* sphere = std::get_if<Sphere<T>>(&geometry.shape)) {
-    constexpr double infinity = std::numeric_limits<double>::infinity();
-    const Vec3<double> c = convert<double>(sphere->center);
-    const double r = sphere->radius;
-    // c +- r rounded outward (exact for most floats; one step covers the rounding otherwise)
-    box = {{std::nextafter(c.x - r, -infinity), std::nextafter(c.y - r, -infinity), std::nextafter(c.z - r, -infinity)},
-           {std::nextafter(c.x + r, infinity), std::nextafter(c.y + r, infinity), std::nextafter(c.z + r, infinity)}};
-  } else if (const auto* polygon = std::get_if<PolygonGeometry<T>>(&geometry.shape)) {
-    box = polygon->box;
-  }
-  return box;
-}
-
 }  // namespace
 
 }  // namespace scene_detail
@@ -363,7 +181,7 @@ struct Scene<T>::Impl {
   scene_detail::EmbreeSpace space;
   bool committed = false;
 
-  std::uint32_t add(decltype(Geometry::shape) shape) {
+  std::uint32_t add(scene_detail::Shape<T> shape) {
     if (geometries.size() >= std::numeric_limits<std::uint32_t>::max()) {
       throw std::length_error("raykit::Scene::add: too many geometries");
     }
@@ -388,12 +206,12 @@ struct Scene<T>::Impl {
 
   void attach(RTCScene scene, Geometry& geometry) {
     const RTCDevice handle = device.get();
-    const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry.shape);
-    if (mesh != nullptr && mesh->mesh.triangles.empty()) return;  // nothing to hit
+    const std::size_t primitives = scene_detail::primitive_count(geometry);
+    if (primitives == 0) return;  // an empty mesh: nothing to hit
     if (native(geometry)) {
       const scene_detail::EmbreeGeometry embree(rtcNewGeometry(handle, RTC_GEOMETRY_TYPE_TRIANGLE));
       device.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_TRIANGLE)");
-      const TriangleMesh<T>& triangles = mesh->mesh;
+      const TriangleMesh<T>& triangles = std::get<scene_detail::MeshGeometry<T>>(geometry.shape).mesh;
       auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
           embree.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), triangles.positions.size()));
       auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
@@ -414,10 +232,9 @@ struct Scene<T>::Impl {
       return;
     }
     geometry.embree_bounds.clear();
-    if (mesh != nullptr) {
-      for (const scene_detail::Box& box : mesh->cluster_boxes) geometry.embree_bounds.push_back(space.bounds(box));
-    } else {
-      geometry.embree_bounds.push_back(space.bounds(scene_detail::world_box(geometry)));
+    for (std::size_t primitive = 0; primitive < primitives; ++primitive) {
+      const scene_detail::Box box = scene_detail::world_box(geometry, static_cast<std::uint32_t>(primitive));
+      geometry.embree_bounds.push_back(space.bounds(box));
     }
     const scene_detail::EmbreeGeometry embree(rtcNewGeometry(handle, RTC_GEOMETRY_TYPE_USER));
     device.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_USER)");
@@ -440,7 +257,12 @@ struct Scene<T>::Impl {
     committed = false;
     embree_scene.reset();
     scene_detail::Box box = scene_detail::empty_box();
-    for (const auto& geometry : geometries) extend(box, scene_detail::world_box(*geometry));
+    for (const auto& geometry : geometries) {
+      const std::size_t count = scene_detail::primitive_count(*geometry);
+      for (std::size_t primitive = 0; primitive < count; ++primitive) {
+        extend(box, scene_detail::world_box(*geometry, static_cast<std::uint32_t>(primitive)));
+      }
+    }
     if (!scene_detail::is_empty(box)) {
       space = scene_detail::EmbreeSpace(box);
       embree_scene.reset(rtcNewScene(device.get()));
@@ -507,9 +329,7 @@ struct Scene<T>::Impl {
   // Every bounded primitive, for a ray Embree cannot be given (embree_space.hpp).
   void brute_force(Context& context) const {
     for (const auto& geometry : geometries) {
-      if (geometry->kind() == PrimitiveKind::plane) continue;
-      const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape);
-      const std::size_t count = mesh != nullptr ? scene_detail::cluster_count(mesh->order.size()) : 1;
+      const std::size_t count = scene_detail::primitive_count(*geometry);  // planes: none, trace() tested them
       for (std::size_t primitive = 0; primitive < count && !context.done(); ++primitive) {
         scene_detail::decide(*geometry, static_cast<std::uint32_t>(primitive), context);
       }
@@ -589,25 +409,7 @@ template <class T>
 std::uint32_t Scene<T>::add(const TriangleMesh<T>& mesh) {
   Impl& impl = require(impl_);
   scene_detail::validate(mesh);
-  scene_detail::MeshGeometry<T> geometry{mesh, {}, {}};
-  std::vector<Vec3<double>> centroids;
-  centroids.reserve(mesh.triangles.size());
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    const Triangle<T> tri = scene_detail::triangle_of(mesh, static_cast<std::uint32_t>(i));
-    centroids.push_back((convert<double>(tri.a) + convert<double>(tri.b) + convert<double>(tri.c)) / 3.0);
-  }
-  geometry.order = scene_detail::morton_order(centroids);
-  for (std::size_t begin = 0; begin < geometry.order.size(); begin += scene_detail::triangles_per_cluster) {
-    scene_detail::Box box = scene_detail::empty_box();
-    const std::size_t end = std::min(begin + scene_detail::triangles_per_cluster, geometry.order.size());
-    for (std::size_t slot = begin; slot < end; ++slot) {
-      for (const std::uint32_t vertex : mesh.triangles[geometry.order[slot]]) {
-        scene_detail::extend(box, convert<double>(mesh.positions[vertex]));
-      }
-    }
-    geometry.cluster_boxes.push_back(box);
-  }
-  return impl.add(std::move(geometry));
+  return impl.add(scene_detail::MeshGeometry<T>{mesh, scene_detail::cluster_triangles(mesh)});
 }
 
 template <class T>
@@ -617,10 +419,10 @@ std::uint32_t Scene<T>::add(const Sphere<T>& sphere) {
   if (!(std::isfinite(sphere.radius) && sphere.radius > 0)) {
     scene_detail::reject("sphere", "the radius must be finite and > 0");
   }
-  const scene_detail::Geometry<T> probe{0, sphere, {}};
-  const scene_detail::Box box = scene_detail::world_box(probe);
+  const scene_detail::SphereGeometry<T> geometry{sphere};
+  const scene_detail::Box box = scene_detail::world_box(geometry, 0);
   if (!is_finite(box.lo) || !is_finite(box.hi)) scene_detail::reject("sphere", "centre +- radius overflows");
-  return impl.add(sphere);
+  return impl.add(geometry);
 }
 
 template <class T>
@@ -629,7 +431,7 @@ std::uint32_t Scene<T>::add(const Plane<T>& plane) {
   scene_detail::require_finite(plane.normal, "plane", "the normal");
   if (!std::isfinite(plane.d)) scene_detail::reject("plane", "d is NaN or infinite");
   if (is_zero(plane.normal)) scene_detail::reject("plane", "the normal is zero");
-  return impl.add(plane);
+  return impl.add(scene_detail::PlaneGeometry<T>{plane});
 }
 
 template <class T>

@@ -5,10 +5,10 @@
 // links embree and TBB privately.
 //
 // How a query works. Every bounded primitive is an Embree user geometry (a mesh: one Embree
-// primitive per triangle, after measuring clusters of 1 to 16 triangles, lib/scene/src/
-// clusters.hpp); Embree's float BVH only proposes candidates, and the callbacks decide each one
-// with the raykit routine of the kernel on the caller's own ray (double for Scene<double>), never
-// on Embree's float copy. Planes are unbounded: every query tests them outside Embree.
+// primitive per triangle, the fastest cluster size, docs/performance.md#cluster-size);
+// Embree's float BVH only proposes candidates, and the callbacks decide each one with the raykit
+// routine of the kernel on the caller's own ray (double for Scene<double>), never on Embree's
+// float copy. Planes are unbounded: every query tests them outside Embree.
 //
 // What is guaranteed (lib/scene/src/embree_space.hpp has the proof). Primitive boxes are padded
 // by 2^-20 (E + M) in Embree's float space (the scene's box translated to its centre and scaled

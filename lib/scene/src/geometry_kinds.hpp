@@ -1,0 +1,265 @@
+// raykit::scene internals — one type per kind of primitive a scene holds, each with the four
+// operations the scene performs on it:
+//
+//   primitive_count(kind)                 its Embree primitives (a mesh: its clusters)
+//   world_box(kind, primitive)            the world box of one Embree primitive
+//   decide(kind, geometry, primitive, c)  that primitive's hits on the query's ray, offered to c
+//   normal_at(kind, hit, ray)             the geometric and shading normals of one of its hits
+//
+// A Geometry holds one kind in a Shape (the kinds in PrimitiveKind's order) and dispatches the
+// four with std::visit (end of this file), so a kind that lacks one of them does not compile.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include "closest_hit.hpp"
+#include "clusters.hpp"
+#include "embree_space.hpp"
+#include "kernel_methods.hpp"
+#include "query_context.hpp"
+#include "raykit/plane.hpp"
+#include "raykit/polygon.hpp"
+#include "raykit/scene.hpp"
+#include "raykit/sphere.hpp"
+#include "raykit/triangle.hpp"
+#include "raykit/triangle_mesh.hpp"
+#include "unit_vector.hpp"
+
+namespace raykit::scene_detail {
+
+template <class T>
+struct MeshGeometry {
+  TriangleMesh<T> mesh;
+  Clusters clusters;  // the Embree primitives (clusters.hpp)
+};
+
+template <class T>
+struct SphereGeometry {
+  Sphere<T> sphere;
+};
+
+// Unbounded: no Embree primitive; trace() tests every plane in every query.
+template <class T>
+struct PlaneGeometry {
+  Plane<T> plane;
+};
+
+template <class T>
+struct PolygonGeometry {
+  std::vector<Vec3<T>> vertices;
+  Box box;
+  std::optional<Vec3<T>> normal;  // unit Newell normal (nullopt: it rounds to zero)
+};
+
+template <class T>
+using Shape = std::variant<MeshGeometry<T>, SphereGeometry<T>, PlaneGeometry<T>, PolygonGeometry<T>>;
+static_assert(static_cast<int>(PrimitiveKind::triangle) == 0 && static_cast<int>(PrimitiveKind::sphere) == 1 &&
+              static_cast<int>(PrimitiveKind::plane) == 2 && static_cast<int>(PrimitiveKind::polygon) == 3);
+
+template <class T>
+struct Normals {
+  Vec3<T> geometric, shading;
+};
+
+template <class T>
+[[nodiscard]] Triangle<T> triangle_of(const TriangleMesh<T>& mesh, std::uint32_t index) noexcept {
+  const std::array<std::uint32_t, 3>& corners = mesh.triangles[index];
+  return {mesh.positions[corners[0]], mesh.positions[corners[1]], mesh.positions[corners[2]]};
+}
+
+// `normal`, or else the direction facing back along the ray: the normal of last resort for a hit
+// whose own normal rounds to zero (a triangle too thin for long double, a sphere hit computed at
+// its centre), computed only then.
+template <class T>
+[[nodiscard]] Vec3<T> or_facing_ray(const std::optional<Vec3<T>>& normal, const Ray<T>& ray) noexcept {
+  return normal ? *normal : unit_vector<T>(-convert<long double>(ray.dir)).value_or(Vec3<T>{0, 0, 1});
+}
+
+// A hit of a one-piece primitive (sphere, plane, polygon): primitive 0, b = (1, 0, 0).
+template <class T>
+bool offer_whole(QueryContext<T>& context, std::uint32_t geometry, T t) noexcept {
+  return context.offer(Candidate<T>{t, geometry, 0, 1, 0, 0});
+}
+
+// ---- primitive_count -------------------------------------------------------------------------
+
+template <class T>
+[[nodiscard]] std::size_t primitive_count(const MeshGeometry<T>& mesh) noexcept {
+  return mesh.clusters.boxes.size();
+}
+template <class T>
+[[nodiscard]] std::size_t primitive_count(const SphereGeometry<T>&) noexcept {
+  return 1;
+}
+template <class T>
+[[nodiscard]] std::size_t primitive_count(const PlaneGeometry<T>&) noexcept {
+  return 0;
+}
+template <class T>
+[[nodiscard]] std::size_t primitive_count(const PolygonGeometry<T>&) noexcept {
+  return 1;
+}
+
+// ---- world_box -------------------------------------------------------------------------------
+
+template <class T>
+[[nodiscard]] Box world_box(const MeshGeometry<T>& mesh, std::uint32_t cluster) noexcept {
+  return mesh.clusters.boxes[cluster];
+}
+template <class T>
+[[nodiscard]] Box world_box(const SphereGeometry<T>& kind, std::uint32_t) noexcept {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const Vec3<double> c = convert<double>(kind.sphere.center);
+  const double r = kind.sphere.radius;
+  // c +- r rounded outward (exact for most floats; one step covers the rounding otherwise)
+  return {{std::nextafter(c.x - r, -infinity), std::nextafter(c.y - r, -infinity), std::nextafter(c.z - r, -infinity)},
+          {std::nextafter(c.x + r, infinity), std::nextafter(c.y + r, infinity), std::nextafter(c.z + r, infinity)}};
+}
+template <class T>
+[[nodiscard]] Box world_box(const PlaneGeometry<T>&, std::uint32_t) noexcept {
+  return empty_box();  // never asked: a plane has no Embree primitive
+}
+template <class T>
+[[nodiscard]] Box world_box(const PolygonGeometry<T>& polygon, std::uint32_t) noexcept {
+  return polygon.box;
+}
+
+// ---- decide: true when the context's answer changed ------------------------------------------
+
+template <class T>
+bool decide(const MeshGeometry<T>& mesh, std::uint32_t geometry, std::uint32_t cluster,
+            QueryContext<T>& context) noexcept {
+  bool changed = false;
+  const std::vector<std::uint32_t>& order = mesh.clusters.order;
+  const std::size_t begin = std::size_t{cluster} * triangles_per_cluster;
+  const std::size_t end = std::min(begin + triangles_per_cluster, order.size());
+  for (std::size_t slot = begin; slot < end && !context.done(); ++slot) {
+    const std::uint32_t index = order[slot];
+    const Triangle<T> triangle = triangle_of(mesh.mesh, index);
+    if (context.mode == Mode::any) {
+      if (triangle_hits(context.kernel, context.ray, triangle)) {
+        changed = context.offer(Candidate<T>{0, geometry, index, 1, 0, 0}) || changed;  // only "found" is read
+      }
+      continue;
+    }
+    const auto hit = triangle_hit(context.kernel, context.ray, triangle);
+    if (hit) {
+      changed = context.offer(Candidate<T>{hit->t, geometry, index, hit->b0, hit->b1, hit->b2}, &triangle) || changed;
+    }
+  }
+  return changed;
+}
+template <class T>
+bool decide(const SphereGeometry<T>& kind, std::uint32_t geometry, std::uint32_t, QueryContext<T>& context) noexcept {
+  if (context.mode == Mode::all) {
+    bool changed = false;
+    for (const std::optional<T>& t : sphere_crossings(context.kernel, context.ray, kind.sphere)) {
+      if (t) changed = offer_whole(context, geometry, *t) || changed;
+    }
+    return changed;
+  }
+  const auto hit = sphere_hit(context.kernel, context.ray, kind.sphere);
+  return hit && offer_whole(context, geometry, hit->t);
+}
+template <class T>
+bool decide(const PlaneGeometry<T>& kind, std::uint32_t geometry, std::uint32_t, QueryContext<T>& context) noexcept {
+  const auto t = plane_hit(context.kernel, context.ray, kind.plane);
+  return t && offer_whole(context, geometry, *t);
+}
+template <class T>
+bool decide(const PolygonGeometry<T>& polygon, std::uint32_t geometry, std::uint32_t,
+            QueryContext<T>& context) noexcept {
+  const PolygonView<T> view{polygon.vertices.data(), polygon.vertices.size()};
+  const auto t = polygon_hit(context.kernel, context.ray, view);
+  return t && offer_whole(context, geometry, *t);
+}
+
+// ---- normal_at: unit normals, rounded from long double -----------------------------------------
+
+// The geometric normal is the triangle's (b - a) x (c - a); the shading normal interpolates the
+// mesh's vertex normals by the barycentrics (the geometric one without them, or when it rounds
+// to zero).
+template <class T>
+[[nodiscard]] Normals<T> normal_at(const MeshGeometry<T>& mesh, const Candidate<T>& hit, const Ray<T>& ray) noexcept {
+  using Wide = long double;
+  const Triangle<T> tri = triangle_of(mesh.mesh, hit.primitive);
+  const Vec3<Wide> a = convert<Wide>(tri.a);
+  Normals<T> normals;
+  normals.geometric = or_facing_ray(unit_vector<T>(cross(convert<Wide>(tri.b) - a, convert<Wide>(tri.c) - a)), ray);
+  normals.shading = normals.geometric;
+  if (!mesh.mesh.normals.empty()) {
+    const std::array<std::uint32_t, 3>& corners = mesh.mesh.triangles[hit.primitive];
+    const auto weighted = [&](int corner, T weight) {
+      return static_cast<Wide>(weight) * convert<Wide>(mesh.mesh.normals[corners[corner]]);
+    };
+    const Vec3<Wide> interpolated = weighted(0, hit.b0) + weighted(1, hit.b1) + weighted(2, hit.b2);
+    normals.shading = unit_vector<T>(interpolated).value_or(normals.geometric);
+  }
+  return normals;
+}
+template <class T>
+[[nodiscard]] Normals<T> normal_at(const SphereGeometry<T>& kind, const Candidate<T>& hit, const Ray<T>& ray) noexcept {
+  using Wide = long double;
+  const Vec3<Wide> point = convert<Wide>(ray.origin) + static_cast<Wide>(hit.t) * convert<Wide>(ray.dir);
+  const Vec3<T> normal = or_facing_ray(unit_vector<T>(point - convert<Wide>(kind.sphere.center)), ray);
+  return {normal, normal};
+}
+template <class T>
+[[nodiscard]] Normals<T> normal_at(const PlaneGeometry<T>& kind, const Candidate<T>&, const Ray<T>& ray) noexcept {
+  const Vec3<T> normal = or_facing_ray(unit_vector<T>(kind.plane.normal), ray);
+  return {normal, normal};
+}
+template <class T>
+[[nodiscard]] Normals<T> normal_at(const PolygonGeometry<T>& polygon, const Candidate<T>&, const Ray<T>& ray) noexcept {
+  const Vec3<T> normal = or_facing_ray(polygon.normal, ray);
+  return {normal, normal};
+}
+
+// ---- Geometry: a kind with its id, and the four operations on whichever kind it holds ---------
+
+// id: add()'s return value, also its Embree geometry id.
+template <class T>
+struct Geometry {
+  std::uint32_t id = 0;
+  Shape<T> shape;
+  std::vector<RTCBounds> embree_bounds;  // per Embree primitive, in Embree space (commit)
+
+  [[nodiscard]] PrimitiveKind kind() const noexcept {
+    return static_cast<PrimitiveKind>(shape.index());  // Shape lists the kinds in order
+  }
+};
+
+template <class T>
+[[nodiscard]] std::size_t primitive_count(const Geometry<T>& geometry) noexcept {
+  return std::visit([](const auto& kind) { return primitive_count(kind); }, geometry.shape);
+}
+
+template <class T>
+[[nodiscard]] Box world_box(const Geometry<T>& geometry, std::uint32_t primitive) noexcept {
+  return std::visit([primitive](const auto& kind) { return world_box(kind, primitive); }, geometry.shape);
+}
+
+// Decides Embree primitive `primitive` of the geometry on the caller's ray; true when the
+// context's answer changed.
+template <class T>
+bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T>& context) noexcept {
+  return std::visit([&](const auto& kind) { return decide(kind, geometry.id, primitive, context); }, geometry.shape);
+}
+
+template <class T>
+[[nodiscard]] SceneHit<T> make_hit(const Geometry<T>& geometry, const Candidate<T>& candidate,
+                                   const Ray<T>& ray) noexcept {
+  const Normals<T> normals =
+      std::visit([&](const auto& kind) { return normal_at(kind, candidate, ray); }, geometry.shape);
+  return {candidate.t,  candidate.geometry, candidate.primitive, candidate.b0,    candidate.b1,
+          candidate.b2, normals.geometric,  normals.shading,     geometry.kind()};
+}
+
+}  // namespace raykit::scene_detail
