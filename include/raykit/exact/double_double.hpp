@@ -1,4 +1,5 @@
-// raykit — the quotient of two double-doubles, rounded to float or double.
+// raykit — double-double arithmetic of the exact layer: the quotient of two double-doubles
+// rounded to float or double, the sum of like-signed values, and sqrt.
 //
 // The exact methods compute a numerator and a denominator (t, barycentrics) as double-doubles
 // (sign.hpp: value_of) and divide once here:
@@ -199,6 +200,31 @@ template <class T>
   const double hi = std::ldexp(x.significand.hi, x.exponent);
   if (!std::isfinite(hi)) return {hi, 0.0};
   return two_sum(hi, std::ldexp(x.significand.lo, x.exponent));
+}
+
+// sqrt of a non-negative double-double, relative error about 2^-100 plus half the operand's:
+// s = sqrt(hi) is within half an ulp, hi - s^2 is exactly representable and fma computes it
+// exactly, and one Newton step s + (x - s^2) / 2s doubles the number of correct bits. A
+// non-positive x gives 0.
+[[nodiscard]] inline DoubleDouble sqrt(DoubleDouble x) noexcept {
+  if (!(x.hi > 0)) return {0, 0};
+  const double s = std::sqrt(x.hi);
+  const double correction = (std::fma(-s, s, x.hi) + x.lo) / (2 * s);
+  const double hi = s + correction;
+  return {hi, correction - (hi - s)};
+}
+
+// The same for a scaled double-double of any magnitude: normalised first (hi in [1/2, 1),
+// detail::normalized), an odd exponent made even by doubling the significand (exact), then the
+// exponent halved exactly; the double-double sqrt is accurate for such a significand (s^2's
+// error is representable). A non-positive or non-finite significand: the plain sqrt above.
+[[nodiscard]] inline ScaledDoubleDouble sqrt(const ScaledDoubleDouble& x) noexcept {
+  if (!(x.significand.hi > 0) || !std::isfinite(x.significand.hi)) return {sqrt(x.significand), 0};
+  const ScaledDoubleDouble unit = detail::normalized(x);
+  const bool odd = unit.exponent % 2 != 0;
+  const DoubleDouble significand =
+      odd ? DoubleDouble{2 * unit.significand.hi, 2 * unit.significand.lo} : unit.significand;
+  return {sqrt(significand), (odd ? unit.exponent - 1 : unit.exponent) / 2};
 }
 
 // x + y + z for scaled double-doubles of one sign (or exactly zero), each within relative error
