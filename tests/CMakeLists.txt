@@ -72,6 +72,10 @@ endif()
 # independent of raykit's expansion arithmetic. Nothing in include/ uses GMP.
 target_link_libraries(expansion_test PRIVATE gmpxx gmp)
 target_link_libraries(predicates_test PRIVATE gmpxx gmp)
+# The spawn_ray tests of planes and polygons decide sides with GMP rationals and ask the CGAL
+# oracle (lib/oracle) whether a spawned ray meets the primitive again.
+target_link_libraries(plane_spawn_test PRIVATE gmpxx gmp raykit::oracle)
+target_link_libraries(polygon_spawn_test PRIVATE gmpxx gmp raykit::oracle)
 
 # The suites that compare raykit against the CGAL exact oracle (lib/oracle). The oracle's own
 # self-test re-derives answers with GMP rationals (gmpxx) rounded by MPFR; the [watertight]

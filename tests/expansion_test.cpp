@@ -1,8 +1,8 @@
 // Tests of include/raykit/exact/{error_free,expansion,filtered,double_double}.hpp against GMP
 // rationals (mpq_class): exactness of the error-free transforms and of expansion arithmetic,
 // the expansion invariants, the accuracy of to_double_double and estimate, divide_rounded
-// within one ulp of the correctly rounded quotient, and Filtered's bound always containing the
-// exact value.
+// within one ulp of the correctly rounded quotient, the double-double sqrt, and Filtered's bound
+// always containing the exact value.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -676,4 +676,32 @@ TEST_CASE("scaled values: to_scaled_double_double, divide_rounded and like_signe
         static_cast<float>(std::ldexp(1.0 / 3, -10)));
   CHECK(ea::to_double_double(ea::ScaledDoubleDouble{{1.5, 0}, -1074}).hi == 0x1p-1073);
   CHECK(ea::to_double_double(ea::ScaledDoubleDouble{{1.5, 0}, 1024}).hi == INFINITY);
+}
+
+// sqrt of a double-double (used for the sphere's exact roots): (s.hi + s.lo)^2 within relative
+// 2^-98 of x (a relative error of about 2^-100 in s), s normalised, at any magnitude through the
+// scaled form; zero and negative operands give 0.
+TEST_CASE("double-double sqrt is accurate at any magnitude", "[oracle]") {
+  RandomDoubles random(17);
+  for (int i = 0; i < 20000; ++i) {
+    const double hi = std::abs(random.with_exponent(-900, 1000));  // s^2 exact above 2^-970
+    const double lo = std::ldexp(random.uniform(-0.5, 0.5), std::ilogb(hi) - 52);
+    const DoubleDouble x = ea::two_sum(hi, lo);
+    const DoubleDouble s = ea::sqrt(x);
+    INFO(std::hexfloat << x.hi << " + " << x.lo);
+    REQUIRE(s.hi == s.hi + s.lo);
+    REQUIRE(abs(value(s) * value(s) - value(x)) <= times_power_of_two(value(x), -98));
+    const int exponent = random.integer(-4000, 4000);
+    const ea::ScaledDoubleDouble scaled = ea::sqrt(ea::ScaledDoubleDouble{x, exponent});
+    const mpq_class square = times_power_of_two(value(scaled.significand) * value(scaled.significand),
+                                                2 * scaled.exponent);
+    const mpq_class operand = times_power_of_two(value(x), exponent);
+    REQUIRE(abs(square - operand) <= times_power_of_two(operand, -98));
+  }
+  CHECK(ea::sqrt(DoubleDouble{0, 0}).hi == 0);
+  CHECK(ea::sqrt(DoubleDouble{-1, 0}).hi == 0);
+  CHECK(ea::sqrt(ea::ScaledDoubleDouble{{-4, 0}, 10}).significand.hi == 0);
+  CHECK(value(ea::sqrt(DoubleDouble{4, 0})) == 2);
+  const ea::ScaledDoubleDouble root = ea::sqrt(ea::ScaledDoubleDouble{{0.5, 0}, 3});  // sqrt(4)
+  CHECK(times_power_of_two(value(root.significand), root.exponent) == 2);
 }
