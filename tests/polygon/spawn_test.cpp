@@ -1,7 +1,7 @@
 // Tests for include/raykit/polygon/spawn.hpp: spawn_ray and spawn_ray_to from projected,
 // triangulated and exact polygon hits, both precisions, scales from 2^-30 to 2^30 (float) and
-// 2^-300 to 2^300 (double), on exactly planar lattice polygons and on rounded (nearly planar)
-// ones. Sides are decided with GMP rationals against the exact method's plane
+// 2^-300 to 2^300 (double), on exactly planar lattice polygons, rounded (nearly planar) and
+// warped ones. Sides are decided with GMP rationals against the exact method's plane
 // N·(x - v0) = 0 (N the exact Newell normal, support/spawn.hpp's Q3); re-hits with the exact
 // method, with the CGAL oracle on the planar family, and with the fast methods when their
 // computed n·dir has the side's sign.
@@ -77,16 +77,19 @@ void check_origin(const std::vector<Vec3<T>>& vertices, const ExactPlane& plane,
   }
 }
 
-// One polygon of the two families, scaled by 2^exponent:
-//   planar (even i): integer vertices of a star polygon around (cx, cy) on the lattice plane
+// One polygon of the three families, scaled by 2^exponent:
+//   planar (i % 3 == 0): integer vertices of a star polygon around (cx, cy) on the lattice plane
 //     z = e - a x - b y (a, b small integers), exactly planar at every scale; the directions
 //     (1, 0, -a), (0, 1, -b), (b, -a, 0) are exactly parallel to it;
-//   rounded (odd i): a star polygon in a random plane, its vertices rounded to T.
+//   rounded (i % 3 == 1): a star polygon in a random plane, its vertices rounded to T;
+//   warped (i % 3 == 2): the same with every vertex moved off the plane by up to 1e-4 of the
+//     radius, so that the exact method's plane through v0 and the fast methods' plane through
+//     the centroid are far apart compared with rounding.
 // A ray from 1..10 radii away aimed at a point near the centre.
 template <class T>
 struct PolygonCase {
   std::vector<Vec3<T>> vertices;
-  bool planar;
+  bool planar, warped;
   std::vector<Vec3<T>> parallel;
   Vec3<T> centre, normal;  // normal: approximately unit
   T radius;
@@ -102,7 +105,8 @@ PolygonCase<T> polygon_case(std::mt19937_64& random, int i, int exponent) {
   std::sort(angles.begin(), angles.end());
   const T s = std::ldexp(T(1), exponent);
   PolygonCase<T> c;
-  c.planar = i % 2 == 0;
+  c.planar = i % 3 == 0;
+  c.warped = i % 3 == 2;
   if (c.planar) {
     const T a = T(coefficient(random)), b = T(coefficient(random)), e = T(coefficient(random) * 100);
     const T cx = std::round(300 * unit(random)), cy = std::round(300 * unit(random));
@@ -125,7 +129,8 @@ PolygonCase<T> polygon_case(std::mt19937_64& random, int i, int exponent) {
     c.radius = s;
     for (const T angle : angles) {
       const T r = s * (T(0.3) + T(0.7) * fraction(random));
-      c.vertices.push_back(c.centre + (r * std::cos(angle)) * u + (r * std::sin(angle)) * v);
+      const T warp = c.warped ? T(1e-4) * s * unit(random) : T(0);
+      c.vertices.push_back(c.centre + (r * std::cos(angle)) * u + (r * std::sin(angle)) * v + warp * c.normal);
     }
   }
   return c;
@@ -164,7 +169,7 @@ TEMPLATE_TEST_CASE("polygon spawn_ray: the origin on the requested side, never a
         CHECK(out.tmin == 0);
         CHECK(out.tmax == std::numeric_limits<T>::infinity());
         check_origin(c.vertices, plane, c.planar, out, requested_side(plane, direction));
-        if (method == 2) {
+        if (method == 2 && !c.warped) {  // a warped polygon's two planes are far apart
           const T scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(c.centre.x),
                                     std::abs(c.centre.y), std::abs(c.centre.z), c.radius});
           for (std::size_t k = 0; k < 3; ++k)
@@ -194,7 +199,7 @@ TEMPLATE_TEST_CASE("polygon spawn_ray: the origin on the requested side, never a
   CHECK(fast_hits > 1000);
   CHECK(parallel > 2000);
   CHECK(targets > 8000);
-  CHECK(worst_offset <= 256);
+  CHECK(worst_offset <= 128);
   static_assert(noexcept(raykit::spawn_ray(PolygonView<T>{}, Ray<T>{}, PolygonHit<T>{}, Vec3<T>{})));
   static_assert(noexcept(raykit::spawn_ray_to(PolygonView<T>{}, Ray<T>{}, PolygonHit<T>{}, Vec3<T>{})));
 }

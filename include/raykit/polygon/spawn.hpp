@@ -88,7 +88,7 @@ template <class T>
       FanSum(polygon, ea::polynomials::PlaneNumerator{}, at).value(exact_value_tolerance<T>);
   if (side * numerator.significand.hi >= 0) {
     const T ratio = ea::divide_rounded<T>(magnitude_of(numerator), magnitude_of(normal_component));
-    offset = (1 + 8 * unit_roundoff<T>) * ratio + 2 * tiny;
+    offset = (1 + 8 * unit_roundoff<T>) * ratio + 4 * tiny;
   }
   // The rounded plane of the fast methods.
   const std::optional<Plane<T>> rounded = polygon_plane(polygon);
