@@ -9,10 +9,10 @@
 
 namespace raykit::cast {
 
-// Triangles: raykit::spawn_ray_to (triangle.hpp; pbrt-v4's offset with a proven error bound
-// and exact side decisions). Spheres: raykit::spawn_ray (sphere.hpp; reprojection + offset)
-// toward light - hit point, tmax 1 - 1e-4 as spawn_ray_to. Planes and polygons, for which
-// raykit has no spawn function: offset_from_plane below.
+// Triangles, planes and polygons: raykit::spawn_ray_to (pbrt-v4's offset with a proven error
+// bound and exact side decisions; for planes and polygons the plane value the fast kernels
+// compute at the origin has the light's sign too). Spheres: raykit::spawn_ray (sphere/spawn.hpp;
+// reprojection + offset) toward light - hit point, tmax 1 - shadow_epsilon as spawn_ray_to.
 template <class T>
 [[nodiscard]] Ray<T> shadow_ray(const World<T>& world, const Ray<T>& eye_ray,
                                 const SceneHit<T>& hit, const Vec3<T>& light);
