@@ -25,11 +25,6 @@ using raykit::Ray;
 using raykit::Vec3;
 using namespace raykit_test;
 
-template <class T>
-const char* type_name() {
-  return std::is_same_v<T, float> ? "float" : "double";
-}
-
 // The exact sign of n·x + D.
 template <class T>
 int exact_side(const Plane<T>& plane, const Vec3<T>& x) {
@@ -82,8 +77,7 @@ TEMPLATE_TEST_CASE("plane spawn_ray: the origin on the requested side, never a r
   std::uniform_int_distribution<int> exponent(-max_exponent, max_exponent);
   std::uniform_int_distribution<int> normal_exponent(-20, 20);
   std::uniform_real_distribution<T> unit(-1, 1), distance(1, 10);
-  T worst_offset = 0;
-  int spawned = 0, parallel = 0, targets = 0;
+  SpawnTally<T> tally;
   for (int i = 0; i < 1500; ++i) {
     // A plane through a point of the cube [-8s, 8s]^3 with a random normal of any length, one in
     // five axis-aligned and one in five with a zero component; a ray from 1..10 s away aimed at
@@ -100,53 +94,28 @@ TEMPLATE_TEST_CASE("plane spawn_ray: the origin on the requested side, never a r
     Vec3<T> toward = random_unit<T>(random);
     if (i % 4 == 3) toward = raykit::cross(unit_normal, toward) + T(1e-3) * unit_normal;
     const Ray<T> ray{aim - distance(random) * s * toward, toward};
+    // Targets on either side and far along the plane.
+    std::vector<Vec3<T>> targets;
+    for (const T height : {T(1), T(-1), T(1e-3), T(-1e-3)})
+      targets.push_back(aim + (T(4) * s) * in_plane + (height * s) * unit_normal);
+    const auto requested = [&plane](const Vec3<T>& direction) { return requested_side(plane, direction); };
+    const auto point_side = [&plane](const Vec3<T>& x) { return exact_side(plane, x); };
+    const auto check = [&plane](const Ray<T>& out, int side) { check_origin(plane, out, side); };
     for (int method = 0; method < 2; ++method) {
       const auto hit = method == 0 ? raykit::intersect(ray, plane, raykit::naive)
                                    : raykit::intersect(ray, plane, raykit::exact);
       if (!hit) continue;
-      const Vec3<T> p = raykit::point_at(ray, hit->t);
       INFO("case " << i << " method " << method);
-      for (const Vec3<T>& direction : spawn_directions(ray, n, random)) {
-        const Ray<T> out = raykit::spawn_ray(plane, ray, *hit, direction);
-        CHECK(out.dir == direction);
-        CHECK(out.tmin == 0);
-        CHECK(out.tmax == std::numeric_limits<T>::infinity());
-        check_origin(plane, out, requested_side(plane, direction));
-        if (method == 1) {
-          const T scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(point.x),
-                                    std::abs(point.y), std::abs(point.z)});
-          for (std::size_t k = 0; k < 3; ++k)
-            worst_offset = std::max(worst_offset, ulps_apart(out.origin[k], p[k], scale));
-        }
-        ++spawned;
-      }
-      // Parallel directions get the +n side and never meet the plane.
-      for (const Vec3<T>& direction : parallel_directions(n)) {
-        const Ray<T> out = raykit::spawn_ray(plane, ray, *hit, direction);
-        REQUIRE(requested_side(plane, direction) == 1);
-        check_origin(plane, out, 1);
-        ++parallel;
-      }
-      // Toward targets on either side and far along the plane: the origin on the target's side,
-      // stopping short of it.
-      for (const T height : {T(1), T(-1), T(1e-3), T(-1e-3)}) {
-        const Vec3<T> target = aim + (T(4) * s) * in_plane + (height * s) * unit_normal;
-        const int side = exact_side(plane, target);
-        const Ray<T> shadow = raykit::spawn_ray_to(plane, ray, *hit, target);
-        CHECK(shadow.dir == target - shadow.origin);
-        CHECK(shadow.tmin == 0);
-        CHECK(shadow.tmax == T(1) - raykit::shadow_epsilon<T>);
-        check_origin(plane, shadow, side != 0 ? side : 1);
-        ++targets;
-      }
+      // Offsets measured from exact hits, in ulps of the largest coordinate.
+      const Vec3<T> p = raykit::point_at(ray, hit->t);
+      const T scale = method == 1 ? std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(point.x),
+                                              std::abs(point.y), std::abs(point.z)})
+                                  : T(0);
+      spawn_and_check(plane, ray, *hit, n, parallel_directions(n), targets, scale, random,
+                      requested, point_side, check, tally);
     }
   }
-  WARN(type_name<T>() << ": plane spawn_ray offset from exact hits, worst " << worst_offset
-                      << " ulp of the largest coordinate");
-  CHECK(spawned > 10000);
-  CHECK(parallel > 3000);
-  CHECK(targets > 8000);
-  CHECK(worst_offset <= 128);
+  check_tally(tally, "plane", 3000);
   static_assert(noexcept(raykit::spawn_ray(Plane<T>{}, Ray<T>{}, PlaneHit<T>{}, Vec3<T>{})));
   static_assert(noexcept(raykit::spawn_ray_to(Plane<T>{}, Ray<T>{}, PlaneHit<T>{}, Vec3<T>{})));
 }

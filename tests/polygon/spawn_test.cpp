@@ -29,11 +29,6 @@ using raykit::Ray;
 using raykit::Vec3;
 using namespace raykit_test;
 
-template <class T>
-const char* type_name() {
-  return std::is_same_v<T, float> ? "float" : "double";
-}
-
 // The exact Newell normal N = sum (v_i - v0) x (v_{i+1} - v0) and vertex 0.
 struct ExactPlane {
   Q3 normal, v0;
@@ -145,8 +140,8 @@ TEMPLATE_TEST_CASE("polygon spawn_ray: the origin on the requested side, never a
   const int max_exponent = std::is_same_v<T, float> ? 30 : 300;
   std::uniform_int_distribution<int> exponent(-max_exponent, max_exponent);
   std::uniform_real_distribution<T> unit(-1, 1), distance(1, 10);
-  T worst_offset = 0;
-  int spawned = 0, parallel = 0, targets = 0, fast_hits = 0;
+  SpawnTally<T> tally;
+  int fast_hits = 0;
   for (int i = 0; i < 1200; ++i) {
     const PolygonCase<T> c = polygon_case<T>(random, i, exponent(random));
     const PolygonView<T> polygon{c.vertices.data(), c.vertices.size()};
@@ -155,51 +150,32 @@ TEMPLATE_TEST_CASE("polygon spawn_ray: the origin on the requested side, never a
     Vec3<T> toward = random_unit<T>(random);
     if (std::abs(dot(toward, c.normal)) < T(0.05)) toward = toward + T(0.1) * c.normal;
     const Ray<T> ray{aim - (distance(random) * c.radius) * toward, toward};
+    std::vector<Vec3<T>> targets;
+    for (const T height : {T(1), T(-1), T(1e-3), T(-1e-3)})
+      targets.push_back(aim + (T(3) * c.radius) * random_unit<T>(random) + (height * c.radius) * c.normal);
+    const auto requested = [&plane](const Vec3<T>& direction) { return requested_side(plane, direction); };
+    const auto point_side = [&plane](const Vec3<T>& x) { return exact_side(plane, x); };
+    const auto check = [&](const Ray<T>& out, int side) { check_origin(c.vertices, plane, c.planar, out, side); };
     for (int method = 0; method < 3; ++method) {
       const auto hit = method == 0   ? raykit::intersect(ray, polygon, raykit::projected)
                        : method == 1 ? raykit::intersect(ray, polygon, raykit::triangulated)
                                      : raykit::intersect(ray, polygon, raykit::exact);
       if (!hit) continue;
       if (method < 2) ++fast_hits;
-      const Vec3<T> p = raykit::point_at(ray, hit->t);
       INFO("case " << i << " method " << method << " planar " << c.planar);
-      for (const Vec3<T>& direction : spawn_directions(ray, c.normal, random)) {
-        const Ray<T> out = raykit::spawn_ray(polygon, ray, *hit, direction);
-        CHECK(out.dir == direction);
-        CHECK(out.tmin == 0);
-        CHECK(out.tmax == std::numeric_limits<T>::infinity());
-        check_origin(c.vertices, plane, c.planar, out, requested_side(plane, direction));
-        if (method == 2 && !c.warped) {  // a warped polygon's two planes are far apart
-          const T scale = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(c.centre.x),
-                                    std::abs(c.centre.y), std::abs(c.centre.z), c.radius});
-          for (std::size_t k = 0; k < 3; ++k)
-            worst_offset = std::max(worst_offset, ulps_apart(out.origin[k], p[k], scale));
-        }
-        ++spawned;
-      }
-      for (const Vec3<T>& direction : c.parallel) {
-        REQUIRE(requested_side(plane, direction) == 1);
-        check_origin(c.vertices, plane, c.planar, raykit::spawn_ray(polygon, ray, *hit, direction), 1);
-        ++parallel;
-      }
-      for (const T height : {T(1), T(-1), T(1e-3), T(-1e-3)}) {
-        const Vec3<T> target = aim + (T(3) * c.radius) * random_unit<T>(random) + (height * c.radius) * c.normal;
-        const int side = exact_side(plane, target);
-        const Ray<T> shadow = raykit::spawn_ray_to(polygon, ray, *hit, target);
-        CHECK(shadow.dir == target - shadow.origin);
-        CHECK(shadow.tmax == T(1) - raykit::shadow_epsilon<T>);
-        check_origin(c.vertices, plane, c.planar, shadow, side != 0 ? side : 1);
-        ++targets;
-      }
+      // Offsets measured from exact hits, in ulps of the largest coordinate (not on a warped
+      // polygon, whose two planes are far apart).
+      const Vec3<T> p = raykit::point_at(ray, hit->t);
+      const T scale = method == 2 && !c.warped
+                          ? std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), std::abs(c.centre.x),
+                                      std::abs(c.centre.y), std::abs(c.centre.z), c.radius})
+                          : T(0);
+      spawn_and_check(polygon, ray, *hit, c.normal, c.parallel, targets, scale, random, requested,
+                      point_side, check, tally);
     }
   }
-  WARN(type_name<T>() << ": polygon spawn_ray offset from exact hits, worst " << worst_offset
-                      << " ulp of the largest coordinate");
-  CHECK(spawned > 10000);
+  check_tally(tally, "polygon", 2000);
   CHECK(fast_hits > 1000);
-  CHECK(parallel > 2000);
-  CHECK(targets > 8000);
-  CHECK(worst_offset <= 128);
   static_assert(noexcept(raykit::spawn_ray(PolygonView<T>{}, Ray<T>{}, PolygonHit<T>{}, Vec3<T>{})));
   static_assert(noexcept(raykit::spawn_ray_to(PolygonView<T>{}, Ray<T>{}, PolygonHit<T>{}, Vec3<T>{})));
 }

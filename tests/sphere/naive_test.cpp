@@ -27,46 +27,26 @@ constexpr long double naive_inside_bound = 32;
 
 TEMPLATE_TEST_CASE("sphere naive: accuracy on well-conditioned hits", "[accuracy]", float, double) {
   using T = TestType;
-  Random random(0x5eed5fe7e1ULL);
-  ErrorStats outside, inside;
-  for (int i = 0; i < well_conditioned_cases; ++i) {
-    const WellConditionedCase<T> c = well_conditioned_case<T>(random, i);
-    CAPTURE(i, c.expected.t, c.expected.entering);
-    const auto hit = raykit::intersect(c.ray, c.sphere, raykit::naive);
-    REQUIRE(hit);
-    REQUIRE(hit->entering == c.expected.entering);
-    (c.inside ? inside : outside).add(ulp_error(hit->t, c.expected.t));
-  }
-  WARN("naive well-conditioned, " << type_name<T>() << ", " << well_conditioned_cases / 2
-                                  << " cases each (ulp, worst/median): outside "
-                                  << double(outside.worst()) << "/" << double(outside.median())
-                                  << "; inside " << double(inside.worst()) << "/"
-                                  << double(inside.median()));
-  CHECK(outside.worst() <= naive_outside_bound);
-  CHECK(inside.worst() <= naive_inside_bound);
+  FamilyErrors errors = well_conditioned_errors<T>(raykit::naive);
+  WARN("naive well-conditioned, " << type_name<T>() << " (ulp, worst/median): outside "
+                                  << double(errors.outside.worst()) << "/"
+                                  << double(errors.outside.median()) << "; inside "
+                                  << double(errors.inside.worst()) << "/"
+                                  << double(errors.inside.median()));
+  CHECK(errors.outside.worst() <= naive_outside_bound);
+  CHECK(errors.inside.worst() <= naive_inside_bound);
 }
 
 // The far family shows the collapse: naive's worst error grows like D/r, far beyond stable's
-// bound (tests/sphere/stable_test.cpp); some far hits it misses altogether.
+// bound (tests/sphere/stable_test.cpp).
 TEMPLATE_TEST_CASE("sphere naive: accuracy on far spheres collapses", "[accuracy]", float, double) {
   using T = TestType;
-  Random random(0xfa75fe7e2ULL);
-  ErrorStats errors;
-  int misses = 0;
-  for (int i = 0; i < far_cases; ++i) {
-    const FarCase<T> c = far_case<T>(random, i);
-    const auto hit = raykit::intersect(c.ray, c.sphere, raykit::naive);
-    if (hit) {
-      errors.add(ulp_error(hit->t, c.near_root));
-    } else {
-      ++misses;
-    }
-  }
+  FarErrors far = far_errors<T>(raykit::naive, false);
   WARN("naive far spheres, " << type_name<T>() << ", D/r in [10, " << double(far_ratio<T>)
-                             << "], " << far_cases << " cases: worst " << double(errors.worst())
-                             << " ulp, median " << double(errors.median()) << ", " << misses
+                             << "], " << far_cases << " cases: worst " << double(far.errors.worst())
+                             << " ulp, median " << double(far.errors.median()) << ", " << far.misses
                              << " misses");
-  CHECK(errors.worst() > far_ratio<T> / 4);
+  CHECK(far.errors.worst() > far_ratio<T> / 4);
 }
 
 // The sweep can fail: naive is right where its eps (D/r)^2 error is far inside the band

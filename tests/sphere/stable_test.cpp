@@ -30,41 +30,23 @@ constexpr long double stable_far_bound = 8;
 
 TEMPLATE_TEST_CASE("sphere stable: accuracy on well-conditioned hits", "[accuracy]", float, double) {
   using T = TestType;
-  Random random(0x5eed5fe7e1ULL);
-  ErrorStats outside, inside;
-  for (int i = 0; i < well_conditioned_cases; ++i) {
-    const WellConditionedCase<T> c = well_conditioned_case<T>(random, i);
-    CAPTURE(i, c.expected.t, c.expected.entering);
-    const auto hit = raykit::intersect(c.ray, c.sphere, raykit::stable);
-    REQUIRE(hit);
-    REQUIRE(hit->entering == c.expected.entering);
-    (c.inside ? inside : outside).add(ulp_error(hit->t, c.expected.t));
-  }
-  WARN("stable well-conditioned, " << type_name<T>() << ", " << well_conditioned_cases / 2
-                                   << " cases each (ulp, worst/median): outside "
-                                   << double(outside.worst()) << "/" << double(outside.median())
-                                   << "; inside " << double(inside.worst()) << "/"
-                                   << double(inside.median()));
-  CHECK(outside.worst() <= stable_outside_bound);
-  CHECK(inside.worst() <= stable_inside_bound);
+  FamilyErrors errors = well_conditioned_errors<T>(raykit::stable);
+  WARN("stable well-conditioned, " << type_name<T>() << " (ulp, worst/median): outside "
+                                   << double(errors.outside.worst()) << "/"
+                                   << double(errors.outside.median()) << "; inside "
+                                   << double(errors.inside.worst()) << "/"
+                                   << double(errors.inside.median()));
+  CHECK(errors.outside.worst() <= stable_outside_bound);
+  CHECK(errors.inside.worst() <= stable_inside_bound);
 }
 
 TEMPLATE_TEST_CASE("sphere stable: accuracy on far spheres", "[accuracy]", float, double) {
   using T = TestType;
-  Random random(0xfa75fe7e2ULL);
-  ErrorStats errors;
-  for (int i = 0; i < far_cases; ++i) {
-    const FarCase<T> c = far_case<T>(random, i);
-    CAPTURE(i, c.near_root);
-    const auto hit = raykit::intersect(c.ray, c.sphere, raykit::stable);
-    REQUIRE(hit);
-    REQUIRE(hit->entering);
-    errors.add(ulp_error(hit->t, c.near_root));
-  }
+  FarErrors far = far_errors<T>(raykit::stable, true);
   WARN("stable far spheres, " << type_name<T>() << ", D/r in [10, " << double(far_ratio<T>)
-                              << "], " << far_cases << " cases: worst " << double(errors.worst())
-                              << " ulp, median " << double(errors.median()));
-  CHECK(errors.worst() <= stable_far_bound);
+                              << "], " << far_cases << " cases: worst " << double(far.errors.worst())
+                              << " ulp, median " << double(far.errors.median()));
+  CHECK(far.errors.worst() <= stable_far_bound);
 }
 
 // stable must classify every counted offset for every ratio. Measured: right up to D/r = 1e4

@@ -169,72 +169,90 @@ Sphere<T> unit_sphere_at_z5() {
 //  - inside: the origin within 0.9 r of the centre, a random direction (the exit root, t down to
 //    0.025). Rounding f = origin - center (absolute eps |center|, shared by every method that
 //    forms f) is large relative to a short t and dominates both methods.
-// Case i of the seeded sequence (seed 0x5eed5fe7e1): odd i inside, even i outside.
-template <class T>
-struct WellConditionedCase {
-  Sphere<T> sphere;
-  Ray<T> ray;
-  bool inside;
-  ExpectedRoot expected;
+//
+// The errors of `method` on 20000 cases of the seeded sequence (seed 0x5eed5fe7e1: odd cases
+// inside, even ones outside); every case must hit, entering as the reference says.
+struct FamilyErrors {
+  ErrorStats outside, inside;
 };
 
-constexpr int well_conditioned_cases = 20000;
-
-template <class T>
-WellConditionedCase<T> well_conditioned_case(Random& random, int i) {
-  const bool inside = i % 2 == 1;
-  const Wide center = random.in_cube(10);
-  const long double radius = random.uniform(0.5L, 2);
-  const Sphere<T> sphere = narrow_sphere<T>(center, radius);
-  Wide origin, dir;
-  if (!inside) {
-    origin = center + random.uniform(2, 10) * radius * random.unit_vector();
-    const Wide target = center + random.in_ball(0.9L * radius);
-    dir = random.uniform(0.5L, 2) * normalized(target - origin);
-  } else {
-    origin = center + random.in_ball(0.9L * radius);
-    dir = random.uniform(0.5L, 2) * random.unit_vector();
+template <class T, class Method>
+FamilyErrors well_conditioned_errors(Method method) {
+  Random random(0x5eed5fe7e1ULL);
+  FamilyErrors errors;
+  for (int i = 0; i < 20000; ++i) {
+    const bool inside = i % 2 == 1;
+    const Wide center = random.in_cube(10);
+    const long double radius = random.uniform(0.5L, 2);
+    const Sphere<T> sphere = narrow_sphere<T>(center, radius);
+    Wide origin, dir;
+    if (!inside) {
+      origin = center + random.uniform(2, 10) * radius * random.unit_vector();
+      const Wide target = center + random.in_ball(0.9L * radius);
+      dir = random.uniform(0.5L, 2) * normalized(target - origin);
+    } else {
+      origin = center + random.in_ball(0.9L * radius);
+      dir = random.uniform(0.5L, 2) * random.unit_vector();
+    }
+    const Ray<T> ray{narrow<T>(origin), narrow<T>(dir)};
+    const ReferenceRoots roots = reference_roots(ray, sphere);
+    REQUIRE(roots.real);
+    const ExpectedRoot expected = expected_root(roots);
+    CAPTURE(i, expected.t, expected.entering);
+    REQUIRE(expected.entering == !inside);
+    const auto hit = raykit::intersect(ray, sphere, method);
+    REQUIRE(hit);
+    REQUIRE(hit->entering == expected.entering);
+    (inside ? errors.inside : errors.outside).add(ulp_error(hit->t, expected.t));
   }
-  const Ray<T> ray{narrow<T>(origin), narrow<T>(dir)};
-  const ReferenceRoots roots = reference_roots(ray, sphere);
-  REQUIRE(roots.real);
-  const ExpectedRoot expected = expected_root(roots);
-  CAPTURE(i, expected.t, expected.entering);
-  REQUIRE(expected.entering == !inside);
-  return {sphere, ray, inside, expected};
+  return errors;
 }
 
 // Far spheres: D / r log-uniform in [10, far_ratio<T>], closest approach <= 0.5 r, so every hit
 // is well-conditioned (t ≈ D changes by eps D when the inputs change by eps D). Naive's
 // discriminant B^2 - 4AC loses eps (D/r)^2 of its value, which costs about D / (2r) ulp of t;
-// stable's stays at a few ulp. Seed 0xfa75fe7e2.
+// stable's stays at a few ulp.
 template <class T>
 inline constexpr long double far_ratio = std::is_same_v<T, float> ? 1e3L : 1e6L;
 
 constexpr int far_cases = 20000;
 
-template <class T>
-struct FarCase {
-  Sphere<T> sphere;
-  Ray<T> ray;
-  long double near_root;
+// The errors of `method`'s entering hits on the far family (seed 0xfa75fe7e2), and its misses;
+// with `must_hit` every case must be an entering hit.
+struct FarErrors {
+  ErrorStats errors;
+  int misses = 0;
 };
 
-template <class T>
-FarCase<T> far_case(Random& random, int i) {
-  const long double radius = random.uniform(0.5L, 2);
-  const long double distance = radius * random.log_uniform(10, far_ratio<T>);
-  const Wide origin = random.in_cube(10);
-  const Wide u = random.unit_vector();
-  const Wide center =
-      origin + distance * u + random.uniform(0, 0.5L) * radius * random.perpendicular_unit(u);
-  const Sphere<T> sphere = narrow_sphere<T>(center, radius);
-  const Ray<T> ray{narrow<T>(origin), narrow<T>(random.uniform(0.5L, 2) * u)};
-  const ReferenceRoots roots = reference_roots(ray, sphere);
-  REQUIRE(roots.real);
-  REQUIRE(roots.near_root > 0);
-  CAPTURE(i, distance / radius, roots.near_root);
-  return {sphere, ray, roots.near_root};
+template <class T, class Method>
+FarErrors far_errors(Method method, bool must_hit) {
+  Random random(0xfa75fe7e2ULL);
+  FarErrors result;
+  for (int i = 0; i < far_cases; ++i) {
+    const long double radius = random.uniform(0.5L, 2);
+    const long double distance = radius * random.log_uniform(10, far_ratio<T>);
+    const Wide origin = random.in_cube(10);
+    const Wide u = random.unit_vector();
+    const Wide center =
+        origin + distance * u + random.uniform(0, 0.5L) * radius * random.perpendicular_unit(u);
+    const Sphere<T> sphere = narrow_sphere<T>(center, radius);
+    const Ray<T> ray{narrow<T>(origin), narrow<T>(random.uniform(0.5L, 2) * u)};
+    const ReferenceRoots roots = reference_roots(ray, sphere);
+    REQUIRE(roots.real);
+    REQUIRE(roots.near_root > 0);
+    CAPTURE(i, distance / radius, roots.near_root);
+    const auto hit = raykit::intersect(ray, sphere, method);
+    if (must_hit) {
+      REQUIRE(hit);
+      REQUIRE(hit->entering);
+    }
+    if (hit) {
+      result.errors.add(ulp_error(hit->t, roots.near_root));
+    } else {
+      ++result.misses;
+    }
+  }
+  return result;
 }
 
 // ---- far/small sphere sweep --------------------------------------------------------------------
