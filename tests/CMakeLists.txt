@@ -76,7 +76,7 @@ target_link_libraries(predicates_test PRIVATE gmpxx gmp)
 # The suites that compare raykit against the CGAL exact oracle (lib/oracle). The oracle's own
 # self-test re-derives answers with GMP rationals (gmpxx) rounded by MPFR; the [watertight]
 # suite checks with rationals that its rays are built exactly.
-foreach(name oracle_self_test oracle_test watertight_test)
+foreach(name oracle_self_test oracle_test watertight_test plane_exact_test)
   target_link_libraries(${name} PRIVATE raykit::oracle)
 endforeach()
 target_link_libraries(oracle_self_test PRIVATE gmpxx gmp mpfr)
@@ -96,6 +96,11 @@ target_link_libraries(eigen_test PRIVATE Eigen3::Eigen)
 add_test(NAME eigen.core_headers_without_eigen
   COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
           -P ${CMAKE_CURRENT_SOURCE_DIR}/core_headers_without_eigen.cmake)
+# The fast methods' headers (triangle/moller_trumbore.hpp, ..., plane/naive.hpp) never include
+# the exact arithmetic (include/raykit/exact/).
+add_test(NAME layout.fast_headers_without_exact
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/fast_headers_without_exact.cmake)
 
 # lib/mesh. The test writes OM files with OpenMesh's own writer (OpenMeshCore, whose headers
 # trip GCC 12's -Wmaybe-uninitialized inside OpenMesh's code, as in lib/mesh/CMakeLists.txt),

@@ -458,6 +458,32 @@ TEST_CASE("the semi-static bound of ray_triangle_edge_signs holds with margin", 
   WARN("semi-static bound: worst observed error " << worst << " u max|d| m^2 (bound 43)");
 }
 
+TEST_CASE("the semi-static constant 43 covers the gamma_7 bound", "[unit]") {
+  // Rederives the constant of ray_triangle_edge_signs' bound (predicates.hpp) from its error
+  // analysis, in exact rationals: each of the 6 monomials of an edge function carries at most 7
+  // roundings (two differences, a product, the cross product's subtraction, a product, two
+  // additions), so |W~ - W| <= 6 gamma_7 max|d| max|A| max|B|, and with the computed differences
+  // (|A| <= |A~| / (1 - u)) K = 6 gamma_7 / (1 - u)^2 in units of m_d m^2. The computed bound
+  // fl(fl(fl(m_d m) m) * c u) is at least c u (1 - u)^3 m_d m^2; it must exceed K m_d m^2 plus
+  // the 0.9 u m_d m^2 that covers the products' underflow.
+  const mpq_class u = rational(0x1p-53);
+  const auto gamma = [&](int n) { return mpq_class(n * u / (1 - n * u)); };
+  const mpq_class K = 6 * gamma(7) / ((1 - u) * (1 - u));
+  CHECK(K < 42 * u * (1 + 10 * u));
+  const mpq_class needed = (K + mpq_class(9, 10) * u) / (u * (1 - u) * (1 - u) * (1 - u));
+  const mpz_class smallest = (needed.get_num() + needed.get_den() - 1) / needed.get_den();  // ceil
+  INFO("smallest integer constant: " << smallest.get_str());
+  CHECK(smallest <= 43);
+  CHECK(ea::edge_filter_constant >= smallest.get_d());
+  // The underflow slack: with m_d m, m_d m^2 >= 2^-900 (the filter's range test), 0.9 u m_d m^2
+  // >= 0.9 2^-953 max(m, 1), and the products' total underflow error (3m + 2) 2^-1074 (1 + 8u)
+  // is at most 5 max(m, 1) 2^-1074 (1 + 8u).
+  CHECK(mpq_class(9, 10) * rational(0x1p-953) > 5 * rational(0x1p-1074) * (1 + 8 * u));
+  // And the smallest finite bound, c u 2^-900 rounded, is normal, so the filter-acceptance rule
+  // (meets_tolerance) compares it with a normal threshold.
+  CHECK(ea::edge_filter_constant * 0x1p-53 * 0x1p-900 > 0x1p-948);
+}
+
 TEST_CASE("value_of meets its relative tolerance", "[oracle]") {
   Inputs in(7, double_scales[1], false);
   const mpq_class tolerances[] = {mpq_class(1, 1 << 30), mpq_class(1) / (mpz_class(1) << 60)};

@@ -181,6 +181,92 @@ struct PlaneValueAt {
   }
 };
 
+// The triangle's values. (u x v)[axis], for vectors of any number type.
+template <class U, class V>
+[[nodiscard]] constexpr auto cross_component(const Vec3<U>& u, const Vec3<V>& v, std::size_t axis) noexcept {
+  const std::size_t i = (axis + 1) % 3, j = (axis + 2) % 3;
+  return u[i] * v[j] - u[j] * v[i];
+}
+// RayEdge's polynomial d . ((p - o) x (q - o)) evaluated as d . ((p - o) x (q - p)), for its
+// value: for a small triangle far from the origin p - o and q - o are long and nearly parallel
+// and their cross product cancels (error ~ u |d| |p - o|^2), while with the short edge q - p
+// the error is of the order of the value's own scale |d| |p - o| |q - p|, so the Filtered stage
+// meets float's tolerance.
+struct RayEdgeValue {
+  template <class P, class V>
+  auto operator()(const Vec3<P>& o, const Vec3<V>& d, const Vec3<P>& p, const Vec3<P>& q) const {
+    return dot(d, cross(p - o, q - p));
+  }
+};
+// A ray lying in a triangle's plane, in the projection that drops `axis`: for edge (p, q) the
+// edge function along the ray is E(t) = ((q - p) x (o + t d - p))[axis] = alpha + t beta.
+struct CoplanarAlpha {  // alpha = ((q - p) x (o - p))[axis]
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<P>& o) const {
+    return cross_component(q - p, o - p, axis);
+  }
+};
+struct CoplanarBeta {  // beta = ((q - p) x d)[axis]
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<V>& d) const {
+    return cross_component(q - p, d, axis);
+  }
+};
+struct CoplanarEdgeAt {  // E(t) = alpha + t beta
+  std::size_t axis;
+  template <class P, class V, class S>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<P>& o, const Vec3<V>& d, const S& t) const {
+    return CoplanarAlpha{axis}(p, q, o) + t * CoplanarBeta{axis}(p, q, d);
+  }
+};
+// alpha_f beta_e - alpha_e beta_f for edges e = (pe, qe), f = (pf, qf): beta_e beta_f times the
+// difference of their bounds -alpha_e/beta_e - (-alpha_f/beta_f), and beta_e times E_f at the
+// bound of e.
+struct CoplanarBoundDifference {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& pe, const Vec3<P>& qe, const Vec3<P>& pf, const Vec3<P>& qf, const Vec3<P>& o,
+                  const Vec3<V>& d) const {
+    return CoplanarAlpha{axis}(pf, qf, o) * CoplanarBeta{axis}(pe, qe, d) -
+           CoplanarAlpha{axis}(pe, qe, o) * CoplanarBeta{axis}(pf, qf, d);
+  }
+};
+// ((b - a) x (c - a))[axis]: the projected triangle's doubled signed area.
+struct ProjectedArea {
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& a, const Vec3<P>& b, const Vec3<P>& c) const {
+    return cross_component(b - a, c - a, axis);
+  }
+};
+// beta of edge (p, q) times the projected area of abc.
+struct CoplanarBetaTimesArea {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<V>& d, const Vec3<P>& a, const Vec3<P>& b,
+                  const Vec3<P>& c) const {
+    return CoplanarBeta{axis}(p, q, d) * ProjectedArea{axis}(a, b, c);
+  }
+};
+// The coefficients of the symbolically perturbed edge function (triangle/exact_half_open.hpp):
+// (d x (q - p))[axis] and ((p - o) x (q - o))[axis].
+struct DirectionCrossEdge {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<V>& d, const Vec3<P>& p, const Vec3<P>& q) const {
+    return cross_component(d, q - p, axis);
+  }
+};
+struct EdgeMoment {
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& o, const Vec3<P>& p, const Vec3<P>& q) const {
+    return cross_component(p - o, q - o, axis);
+  }
+};
+
 }  // namespace polynomials
 
 [[nodiscard]] inline int ray_edge_sign(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& p,
@@ -328,6 +414,10 @@ struct EdgeSigns {
 // 2 m_d m (1 + 2u), finite when m_d m, m_d m^2 <= 2^1000 (and m, m_d finite). Outside those ranges (or with non-finite inputs) the filter is skipped
 // and each sign comes from ray_edge_sign (which is exact for every finite input).
 // Then |W~| > bound implies sign(W) = sign(W~); likewise for U and V.
+// 43: the constant of the bound fl(fl(fl(m_d m) m) * 43u), rederived from the analysis above by
+// tests/predicates_test.cpp ("the semi-static constant 43 covers the gamma_7 bound").
+inline constexpr double edge_filter_constant = 43;
+
 [[nodiscard]] inline EdgeSigns ray_triangle_edge_signs(const Vec3<double>& o, const Vec3<double>& d,
                                                        const Vec3<double>& a, const Vec3<double>& b,
                                                        const Vec3<double>& c) noexcept {
@@ -356,7 +446,7 @@ struct EdgeSigns {
   const double d_m_m = d_m * m;
   // False for NaN too (every comparison with NaN is false).
   const bool in_range = d_m >= 0x1p-900 && d_m_m >= 0x1p-900 && d_m <= 0x1p1000 && d_m_m <= 0x1p1000;
-  const double bound = in_range ? 43 * 0x1p-53 * d_m_m : INFINITY;
+  const double bound = in_range ? edge_filter_constant * 0x1p-53 * d_m_m : INFINITY;
   EdgeSigns result{0, 0, 0, U, V, W, bound};
   int decided = 0;
   if (U > bound) {

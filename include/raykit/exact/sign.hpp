@@ -134,23 +134,23 @@ template <class Polynomial, class... Inputs>
   return polynomial(detail::lift<Expansion<1, UnboundedDouble>>(inputs)...).sign();
 }
 
-namespace detail {
-// Accepts a filtered value v (|x - v| <= error) as meeting relative_tolerance <= 1:
-// error == 0, or error <= fl(tolerance |v.hi| / 4) with that threshold normal. Then
-// |v| >= |v.hi| (1 - 2u), error <= 0.25 (1 + u) tolerance |v.hi| <= 0.26 tolerance |v|, and
-// |x| >= 0.74 |v|, so error <= (0.26 / 0.74) tolerance |x| < tolerance |x|.
+// The one filter-acceptance rule: whether a filtered value v (its hi part, or a plain double),
+// known to satisfy |x - v| <= error for the exact x, may stand for x at relative accuracy
+// tolerance <= 1. Yes when error == 0, or when error <= fl(tolerance |v.hi| / 4) and that
+// threshold is normal; never for a non-finite value or error (an overflowed value and bound would
+// otherwise pass). Then |v - x| < tolerance |x|.
+// Proof: docs/proofs/exact-parameter.md#filter-acceptance
 [[nodiscard]] inline bool meets_tolerance(double value_hi, double error, double tolerance) noexcept {
   if (!(std::isfinite(value_hi) && std::isfinite(error))) return false;
   const double threshold = 0.25 * tolerance * std::abs(value_hi);
   return error == 0 || (threshold >= 0x1p-1022 && error <= threshold);
 }
-}  // namespace detail
 
 // The value of the polynomial to relative error <= max(relative_tolerance, 2^-103), whatever
 // its magnitude (subnormal or beyond double's range included), as a ScaledDoubleDouble. Stages:
 // Filtered (only when the tolerance is >= 2^-50, which a double can meet), then
 // FilteredDoubleDouble (filtered_double_double.hpp: double-double arithmetic with a proven
-// bound, typically 2^-100 relative), each accepted by detail::meets_tolerance (which accepts
+// bound, typically 2^-100 relative), each accepted by meets_tolerance (which accepts
 // only values in double's normal range, or exact ones) with exponent 0; else the exact
 // expansion rounded by Expansion::to_scaled_double_double (relative error
 // < 2^-104 (1 + 2^-50) + 2^-1072 < 2^-103, expansion.hpp; exponent 0 for double components,
@@ -165,13 +165,13 @@ template <class Polynomial, class... Inputs>
   const double tolerance = relative_tolerance < 1 ? relative_tolerance : 1.0;
   if (tolerance >= 0x1p-50) {
     const Filtered approximate = polynomial(detail::lift<Filtered>(inputs)...);
-    if (detail::meets_tolerance(approximate.value(), approximate.error(), tolerance)) {
+    if (meets_tolerance(approximate.value(), approximate.error(), tolerance)) {
       detail::count_filtered();
       return {{approximate.value(), 0.0}, 0};
     }
   }
   const FilteredDoubleDouble compensated = polynomial(detail::lift<FilteredDoubleDouble>(inputs)...);
-  if (detail::meets_tolerance(compensated.value().hi, compensated.error(), tolerance)) {
+  if (meets_tolerance(compensated.value().hi, compensated.error(), tolerance)) {
     detail::count_filtered();
     return {compensated.value(), 0};
   }

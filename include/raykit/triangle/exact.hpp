@@ -1,0 +1,316 @@
+// raykit — the ray/triangle intersection decided exactly: classify and the exact method.
+//
+//   classify(ray, tri)                        where the ray first meets the closed triangle
+//   intersect(ray, tri, raykit::exact [, cull])   a hit iff CGAL's exact do_intersect says so
+//   has_zero_area(tri)                        zero area, decided exactly
+//
+// Every decision is the exact sign of a polynomial in the input coordinates (exact/predicates.hpp:
+// a floating-point filter with a proven bound, expansion arithmetic (Shewchuk 1997) only when
+// the filter cannot decide); float inputs are widened to double exactly first. For a ray o + t d
+// and the triangle a, b, c (n = (b - a) x (c - a)) the quantities are the edge functions
+//   U = d·((b - o) x (c - o)),  V = d·((c - o) x (a - o)),  W = d·((a - o) x (b - o))
+// (U + V + W = n·d) and the plane parameter t* = n·(a - o) / (n·d).
+// Proofs: docs/proofs/triangle-exact.md.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include "raykit/exact/parameter.hpp"
+#include "raykit/exact/predicates.hpp"
+#include "raykit/exact/sign.hpp"
+#include "raykit/methods.hpp"
+#include "raykit/ray.hpp"
+#include "raykit/triangle/types.hpp"
+#include "raykit/vec.hpp"
+
+namespace raykit {
+
+// Where a ray meets a triangle (classify): the first point of the intersection within
+// [tmin, tmax] lies in the interior, on an edge (not a vertex), or on a vertex; coplanar: the
+// ray lies in the triangle's plane and meets the closed triangle; miss: otherwise, for an
+// invalid ray, a non-finite vertex or a degenerate (zero-area, exactly) triangle.
+enum class TriangleRelation { miss, interior, edge, vertex, coplanar };
+
+// Zero area, decided exactly: (b - a) x (c - a) is exactly the zero vector (coincident or
+// collinear vertices), or a vertex is not finite. The exact methods never hit such a triangle;
+// the fast methods' test (detail::is_hittable) is in floating point and can differ from this
+// one only where the normal's components round to zero or away from it.
+template <class T>
+[[nodiscard]] bool has_zero_area(const Triangle<T>& tri) noexcept {
+  if (!is_finite(tri.a) || !is_finite(tri.b) || !is_finite(tri.c)) return true;
+  const Vec3<double> a = convert<double>(tri.a), b = convert<double>(tri.b),
+                     c = convert<double>(tri.c);
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (exact_arithmetic::normal_component_sign(a, b, c, axis) != 0) return false;
+  }
+  return true;
+}
+
+namespace detail {
+
+// The inputs of an exact test, widened exactly to double (float -> double is exact).
+struct ExactInput {
+  Vec3<double> o, d, a, b, c;
+  double tmin, tmax;
+};
+
+template <class T>
+[[nodiscard]] ExactInput widen_exactly(const Ray<T>& ray, const Triangle<T>& tri) noexcept {
+  return {convert<double>(ray.origin), convert<double>(ray.dir), convert<double>(tri.a),
+          convert<double>(tri.b),      convert<double>(tri.c), ray.tmin,
+          ray.tmax};
+}
+
+// The cheap rejections the exact methods start with: an invalid ray, a non-finite vertex, or
+// bounds that hold no finite t (tmin = +inf or tmax = -inf, which is_valid accepts). Zero area
+// is decided exactly later, and only when U = V = W = 0.
+template <class T>
+[[nodiscard]] bool exactly_testable(const Ray<T>& ray, const Triangle<T>& tri) noexcept {
+  return is_valid(ray) && is_finite(tri.a) && is_finite(tri.b) && is_finite(tri.c) &&
+         ray.tmin != infinity<T> && ray.tmax != -infinity<T>;
+}
+
+// Signs of the edge functions that cannot all be right for one side: some < 0 and some > 0.
+[[nodiscard]] constexpr bool mixed_signs(int u, int v, int w) noexcept {
+  return (u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0);
+}
+
+// t* in [tmin, tmax], given den_sign = sign(n·d) != 0: sign(t - t*) is
+// -den_sign sign(n·(a - o) - t n·d) (plane_parameter_compare), decided by the one range rule
+// (exact_arithmetic::locate_parameter). `sign` maps each exact sign to the sign used: the
+// identity for exact, the perturbed sign for exact_half_open.
+template <class Sign>
+[[nodiscard]] bool plane_parameter_in_range(const ExactInput& in, int den_sign, const Sign& sign) noexcept {
+  const auto compare = [&](double t) {
+    return -den_sign * sign(exact_arithmetic::plane_parameter_compare(in.a, in.b, in.c, in.o, in.d, t));
+  };
+  return exact_arithmetic::locate_parameter(in.tmin, in.tmax, compare) !=
+         exact_arithmetic::ParameterPosition::outside;
+}
+
+// The edges of a triangle in the order of U, V, W: edge e is opposite vertex e (bc, ca, ab).
+struct TriangleEdges {
+  std::array<const Vec3<double>*, 3> from, to;
+  explicit TriangleEdges(const ExactInput& in) noexcept
+      : from{&in.b, &in.c, &in.a}, to{&in.c, &in.a, &in.b} {}
+};
+
+// A coplanar ray's overlap with the triangle, from coplanar_clip.
+struct CoplanarEntry {
+  bool hit = false;
+  int edge = -1;            // the edge whose bound is the smallest t; -1: the smallest t is tmin
+  std::size_t dropped = 0;  // the projection's dropped axis k
+};
+
+// Clips [tmin, tmax] against the three edges of a coplanar ray in the projection dropping axis
+// k (n[k] != 0, orientation = sign(n[k])): edge e constrains t by
+// orientation (alpha_e + t beta_e) >= 0 (polynomials::CoplanarAlpha, CoplanarBeta), a lower
+// bound -alpha_e/beta_e where the ray enters through e, an upper one where it leaves, all t or
+// none when it is parallel to e. The bounds are compared exactly (degree-4 signs); the smallest
+// t of the overlap is finite. Proof: docs/proofs/triangle-exact.md#coplanar-rays
+[[nodiscard]] inline CoplanarEntry coplanar_clip(const ExactInput& in, std::size_t k,
+                                                 int orientation) noexcept {
+  using exact_arithmetic::sign_of;
+  namespace polynomials = exact_arithmetic::polynomials;
+  const TriangleEdges edges(in);
+  std::array<int, 3> beta_sign{};
+  for (int e = 0; e < 3; ++e) {
+    const Vec3<double>& p = *edges.from[e];
+    const Vec3<double>& q = *edges.to[e];
+    beta_sign[e] = sign_of(polynomials::CoplanarBeta{k}, p, q, in.d);
+    if (beta_sign[e] == 0 && orientation * sign_of(polynomials::CoplanarAlpha{k}, p, q, in.o) < 0)
+      return {};  // parallel to the edge's line, on its outer side
+  }
+  const auto edge_versus_edge = [&](int e, int f) {  // sign(r_e - r_f)
+    return sign_of(polynomials::CoplanarBoundDifference{k}, *edges.from[e], *edges.to[e], *edges.from[f],
+                   *edges.to[f], in.o, in.d) *
+           beta_sign[e] * beta_sign[f];
+  };
+  const auto edge_versus_bound = [&](int e, double t) {  // sign(r_e - t), t finite
+    return -sign_of(polynomials::CoplanarEdgeAt{k}, *edges.from[e], *edges.to[e], in.o, in.d, t) * beta_sign[e];
+  };
+  // The largest lower bound (entry) and the smallest upper bound (exit); -1 stands for the
+  // ray's own bound. Ties keep tmin, so a ray starting on the entering edge returns t = tmin.
+  int entry = -1, exit = -1;
+  for (int e = 0; e < 3; ++e) {
+    const int side = orientation * beta_sign[e];
+    if (side > 0) {
+      if (entry == -1 ? in.tmin == -infinity<double> || edge_versus_bound(e, in.tmin) > 0
+                      : edge_versus_edge(e, entry) > 0)
+        entry = e;
+    } else if (side < 0) {
+      if (exit == -1 ? in.tmax == infinity<double> || edge_versus_bound(e, in.tmax) < 0
+                     : edge_versus_edge(e, exit) < 0)
+        exit = e;
+    }
+  }
+  bool hit;
+  if (entry == -1 && exit == -1) hit = true;  // [tmin, tmax] inside the overlap (tmin <= tmax)
+  else if (entry == -1)
+    hit = in.tmin == -infinity<double> || edge_versus_bound(exit, in.tmin) >= 0;
+  else if (exit == -1)
+    hit = in.tmax == infinity<double> || edge_versus_bound(entry, in.tmax) <= 0;
+  else
+    hit = edge_versus_edge(entry, exit) <= 0;
+  return {hit, entry, k};
+}
+
+// U = V = W = 0: a degenerate triangle (n = 0, decided exactly: a miss) or a coplanar ray, which
+// is clipped in the projection dropping the largest exactly nonzero component of n.
+// Proof that nothing else gives U = V = W = 0: docs/proofs/triangle-exact.md#zero-edge-functions
+[[nodiscard]] inline CoplanarEntry coplanar_overlap(const ExactInput& in) noexcept {
+  std::array<int, 3> normal_sign{};
+  for (std::size_t k = 0; k < 3; ++k)
+    normal_sign[k] = exact_arithmetic::normal_component_sign(in.a, in.b, in.c, k);
+  if (normal_sign[0] == 0 && normal_sign[1] == 0 && normal_sign[2] == 0) return {};
+  const Vec3<double> approximate = cross(in.b - in.a, in.c - in.a);  // only to pick the axis
+  std::size_t dropped = 3;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (normal_sign[k] != 0 &&
+        (dropped == 3 || std::abs(approximate[k]) > std::abs(approximate[dropped])))
+      dropped = k;
+  return coplanar_clip(in, dropped, normal_sign[dropped]);
+}
+
+// The exact decision shared by classify and intersect(..., exact): mixed edge signs miss
+// before any t work; U = V = W = 0 is coplanar or degenerate; otherwise a hit iff t* lies in
+// [tmin, tmax] (then n·d != 0: same-signed terms cannot cancel). Culling reads the facing from
+// the exact sign of n·d; a coplanar hit has no facing and is never culled.
+struct ExactDecision {
+  TriangleRelation relation = TriangleRelation::miss;
+  exact_arithmetic::EdgeSigns signs{};
+  CoplanarEntry coplanar{};
+};
+
+[[nodiscard]] inline ExactDecision decide_exact(const ExactInput& in, Cull cull) noexcept {
+  ExactDecision decision;
+  decision.signs = exact_arithmetic::ray_triangle_edge_signs(in.o, in.d, in.a, in.b, in.c);
+  const int u = decision.signs.u, v = decision.signs.v, w = decision.signs.w;
+  if (mixed_signs(u, v, w)) return decision;
+  if (u == 0 && v == 0 && w == 0) {
+    decision.coplanar = coplanar_overlap(in);
+    if (decision.coplanar.hit) decision.relation = TriangleRelation::coplanar;
+    return decision;
+  }
+  const int den_sign = u + v + w > 0 ? 1 : -1;  // the common sign: n·d = U + V + W
+  if (culled(cull, den_sign < 0)) return decision;
+  if (!plane_parameter_in_range(in, den_sign, [](int sign) { return sign; })) return decision;
+  const int zeros = (u == 0) + (v == 0) + (w == 0);
+  decision.relation = zeros == 0   ? TriangleRelation::interior
+                      : zeros == 1 ? TriangleRelation::edge
+                                   : TriangleRelation::vertex;
+  return decision;
+}
+
+// t and barycentrics of a hit with n·d != 0 (exact and exact_half_open): t = n·(a - o) / (n·d),
+// b0 = U / (n·d), b1 = V / (n·d), b2 = W / (n·d), each within 1 ulp of its correctly rounded
+// value (rounded_quotient); an exactly zero edge function gives an exactly zero barycentric.
+// U, V, W are the semi-static filter's own double values when its bound meets value_tolerance
+// (meets_tolerance: float T on nearly every hit, never double T), else scaled_value_of;
+// n·d = U + V + W (like signs: as accurate as they are). Proof:
+// docs/proofs/triangle-exact.md#t-and-barycentrics
+template <class T>
+[[nodiscard]] TriangleHit<T> plane_crossing_hit(const ExactInput& in,
+                                                const exact_arithmetic::EdgeSigns& signs) noexcept {
+  namespace ea = exact_arithmetic;
+  using ea::ScaledDoubleDouble;
+  constexpr double tolerance = ea::value_tolerance<T>;
+  const auto filtered_suffices = [&](int sign, double filtered) {
+    return sign == 0 || ea::meets_tolerance(filtered, signs.error_bound, tolerance);
+  };
+  const bool filtered_suffice = filtered_suffices(signs.u, signs.U) && filtered_suffices(signs.v, signs.V) &&
+                                filtered_suffices(signs.w, signs.W);
+  const auto edge_value = [&](int sign, double filtered, const Vec3<double>& p, const Vec3<double>& q) {
+    if (sign == 0) return ScaledDoubleDouble{{0, 0}, 0};
+    if (filtered_suffice) return ScaledDoubleDouble{{filtered, 0}, 0};
+    return ea::scaled_value_of(tolerance, ea::polynomials::RayEdgeValue{}, in.o, in.d, p, q);
+  };
+  const ScaledDoubleDouble U = edge_value(signs.u, signs.U, in.b, in.c);
+  const ScaledDoubleDouble V = edge_value(signs.v, signs.V, in.c, in.a);
+  const ScaledDoubleDouble W = edge_value(signs.w, signs.W, in.a, in.b);
+  const ScaledDoubleDouble den = ea::like_signed_sum(U, V, W);
+  const ScaledDoubleDouble num = ea::scaled_value_of(tolerance, ea::polynomials::PlaneNumerator{}, in.a, in.b, in.c, in.o);
+  return {ea::returned_parameter(ea::rounded_quotient<T>(num, den), static_cast<T>(in.tmin), static_cast<T>(in.tmax)),
+          positive_zero(ea::rounded_quotient<T>(U, den)), positive_zero(ea::rounded_quotient<T>(V, den)),
+          positive_zero(ea::rounded_quotient<T>(W, den))};
+}
+
+// t and barycentrics of a coplanar hit: the smallest point of the overlap, tmin (entry.edge ==
+// -1) or the entering edge's bound -alpha_e/beta_e; the weight of the vertex opposite edge f is
+// E_f(t) / n[k], i.e. (alpha_f + tmin beta_f) / n[k] or (alpha_f beta_e - alpha_e beta_f) /
+// (beta_e n[k]), each an exact rational rounded by rounded_quotient; exactly 0 for the entering
+// edge, so a ray entering through a vertex gets the unit vector.
+template <class T>
+[[nodiscard]] TriangleHit<T> coplanar_hit(const ExactInput& in,
+                                          const CoplanarEntry& entry) noexcept {
+  namespace ea = exact_arithmetic;
+  namespace polynomials = ea::polynomials;
+  using ea::rounded_quotient;
+  using ea::scaled_value_of;
+  constexpr double tolerance = ea::value_tolerance<T>;
+  const std::size_t k = entry.dropped;
+  const TriangleEdges edges(in);
+  std::array<T, 3> weights{};
+  T t;
+  if (entry.edge < 0) {
+    t = static_cast<T>(in.tmin);
+    const ea::ScaledDoubleDouble area = scaled_value_of(tolerance, polynomials::ProjectedArea{k}, in.a, in.b, in.c);
+    for (int f = 0; f < 3; ++f)
+      weights[f] = rounded_quotient<T>(
+          scaled_value_of(tolerance, polynomials::CoplanarEdgeAt{k}, *edges.from[f], *edges.to[f], in.o, in.d, in.tmin),
+          area);
+  } else {
+    const int e = entry.edge;
+    const Vec3<double>& pe = *edges.from[e];
+    const Vec3<double>& qe = *edges.to[e];
+    t = rounded_quotient<T>(ea::negated(scaled_value_of(tolerance, polynomials::CoplanarAlpha{k}, pe, qe, in.o)),
+                            scaled_value_of(tolerance, polynomials::CoplanarBeta{k}, pe, qe, in.d));
+    const ea::ScaledDoubleDouble denominator =
+        scaled_value_of(tolerance, polynomials::CoplanarBetaTimesArea{k}, pe, qe, in.d, in.a, in.b, in.c);
+    for (int f = 0; f < 3; ++f) {
+      if (f == e) continue;  // on edge e's line: exactly 0
+      weights[f] = rounded_quotient<T>(scaled_value_of(tolerance, polynomials::CoplanarBoundDifference{k}, pe, qe,
+                                                       *edges.from[f], *edges.to[f], in.o, in.d),
+                                       denominator);
+    }
+  }
+  return {ea::returned_parameter(t, static_cast<T>(in.tmin), static_cast<T>(in.tmax)), positive_zero(weights[0]),
+          positive_zero(weights[1]), positive_zero(weights[2])};
+}
+
+}  // namespace detail
+
+// Where the ray first meets the triangle within [tmin, tmax], decided exactly (TriangleRelation).
+// No culling.
+template <class T>
+[[nodiscard]] TriangleRelation classify(const Ray<T>& ray, const Triangle<T>& tri) noexcept {
+  if (!detail::exactly_testable(ray, tri)) return TriangleRelation::miss;
+  return detail::decide_exact(detail::widen_exactly(ray, tri), Cull::none).relation;
+}
+
+// A hit iff some t in [tmin, tmax] has o + t d in the closed triangle: what CGAL's do_intersect
+// says with an exact kernel for Ray_3 (tmin = 0, tmax = inf), Segment_3 (finite bounds) or Line_3
+// (infinite both ways); coplanar overlaps included (t = their smallest point). Degenerate
+// triangles (exactly zero area) and non-finite vertices never hit. t and barycentrics within
+// 1 ulp of the correctly rounded exact values (plane_crossing_hit, coplanar_hit); t clamped into
+// [tmin, tmax], +-max when the exact t exceeds T's range (DESIGN.md section 3).
+template <class T>
+[[nodiscard]] std::optional<TriangleHit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri,
+                                                      exact_t, Cull cull = Cull::none) noexcept {
+  if (!detail::exactly_testable(ray, tri)) return std::nullopt;
+  const detail::ExactInput in = detail::widen_exactly(ray, tri);
+  const detail::ExactDecision decision = detail::decide_exact(in, cull);
+  switch (decision.relation) {
+    case TriangleRelation::miss:
+      return std::nullopt;
+    case TriangleRelation::coplanar:
+      return detail::coplanar_hit<T>(in, decision.coplanar);
+    default:
+      return detail::plane_crossing_hit<T>(in, decision.signs);
+  }
+}
+
+}  // namespace raykit

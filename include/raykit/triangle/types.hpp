@@ -1,0 +1,74 @@
+// raykit — the triangle, its hit, face culling, and the checks the fast methods share.
+#pragma once
+
+#include <optional>
+#include <utility>
+
+#include "raykit/ray.hpp"
+#include "raykit/vec.hpp"
+
+namespace raykit {
+
+template <class T>
+struct Triangle {
+  static_assert(is_supported_scalar_v<T>, "raykit: T must be float or double");
+  Vec3<T> a, b, c;
+};
+
+// point = b0 a + b1 b + b2 c; b0 + b1 + b2 == 1 up to rounding (each method states how much).
+template <class T>
+struct TriangleHit {
+  T t, b0, b1, b2;
+};
+
+// Face culling. The front face is the side toward which (b - a) x (c - a) points, i.e. the side
+// from which a, b, c appear counter-clockwise: a ray hits the front face iff
+// dot(dir, (b - a) x (c - a)) < 0. Cull::back discards hits on the back face (keeps front-face
+// hits, as glCullFace(GL_BACK)); Cull::front discards hits on the front face. Each method reads
+// the facing from the sign of its own determinant, which has the sign of -dot(dir, normal).
+enum class Cull { none, back, front };
+
+namespace detail {
+
+template <class T>
+[[nodiscard]] constexpr bool lexicographically_less(const Vec3<T>& u, const Vec3<T>& v) noexcept {
+  return u.x < v.x || (u.x == v.x && (u.y < v.y || (u.y == v.y && u.z < v.z)));
+}
+
+// The one degenerate-triangle rejection of the three fast methods: finite vertices and a nonzero
+// floating-point normal (an area that underflows counts as zero). The normal is computed from
+// the vertices in lexicographic order so the answer depends on the vertex set only: (b - a) x
+// (c - a) of a rotated triangle rounds differently and could be zero for one rotation only.
+template <class T>
+[[nodiscard]] bool is_hittable(const Triangle<T>& tri) noexcept {
+  if (!is_finite(tri.a) || !is_finite(tri.b) || !is_finite(tri.c)) return false;
+  const Vec3<T>* p = &tri.a;
+  const Vec3<T>* q = &tri.b;
+  const Vec3<T>* r = &tri.c;
+  if (lexicographically_less(*q, *p)) std::swap(p, q);
+  if (lexicographically_less(*r, *q)) std::swap(q, r);
+  if (lexicographically_less(*q, *p)) std::swap(p, q);
+  return !is_zero(cross(*q - *p, *r - *p));
+}
+
+// Culling by the sign of a method's determinant (det > 0: front face, see Cull).
+[[nodiscard]] constexpr bool culled(Cull cull, bool front_facing) noexcept {
+  return (cull == Cull::back && !front_facing) || (cull == Cull::front && front_facing);
+}
+
+// The fast methods' last step: a hit survives only for a valid ray and a hittable triangle.
+// Checked last rather than first, off the miss path (about two thirds of the tests in a typical
+// scene), with the same results: what runs before on such inputs is IEEE arithmetic on NaN and
+// +-inf (the library requires IEC 559, see exact/error_free.hpp), which yields values, never
+// traps or undefined behaviour, and every index (dominant_axis) and branch stays in bounds
+// whatever the comparisons with NaN return.
+template <class T>
+[[nodiscard]] std::optional<TriangleHit<T>> valid_hit(const Ray<T>& ray, const Triangle<T>& tri,
+                                                      const std::optional<TriangleHit<T>>& hit) noexcept {
+  if (!hit || !is_valid(ray) || !is_hittable(tri)) return std::nullopt;
+  return hit;
+}
+
+}  // namespace detail
+
+}  // namespace raykit
