@@ -2,11 +2,15 @@
 // triangle exact, exact_half_open and classify, sphere, plane and polygon exact, float and
 // double, on every family of fuzz_support.hpp. Required: the same hit/miss (exact_half_open:
 // its hits are exact hits, and it hits every interior crossing strictly inside the range), t
-// within 2 ulp of the oracle's correctly rounded t wherever the hit is not coplanar. Inputs the
+// within 2 ulp of the oracle's correctly rounded t wherever the hit is not coplanar; a triangle or
+// plane exact hit whose exact t exceeds T's range at t = +-max (DESIGN.md section 3). Inputs the
 // oracle rejects (it throws std::exception) are skipped.
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <limits>
+#include <optional>
+#include <string>
 
 #include "fuzz_support.hpp"
 #include "raykit/oracle.hpp"
@@ -22,11 +26,23 @@ void require_close(const char* what, T t, T oracle_t, const std::string& inputs)
   require(error <= 2, what, inputs + "\n  t " + hex(t) + ", oracle " + hex(oracle_t) + " (" + std::to_string(error) + " ulp)");
 }
 
+// The oracle rounds an exact t beyond T's range to +-inf; the exact methods report such a hit at
+// +-max (DESIGN.md section 3).
+template <class T, class Hit>
+void require_hit_at_max(const char* what, const std::optional<Hit>& hit, T oracle_t, const std::string& inputs) {
+  const T expected = std::copysign(std::numeric_limits<T>::max(), oracle_t);
+  require(hit && hit->t == expected, what, inputs + "\n  t " + (hit ? hex(hit->t) : std::string("miss")) + ", oracle " + hex(oracle_t));
+}
+
 template <class T>
 void check(const families::TriangleCase<T>& c, const std::string& inputs) {
   const oracle::TriangleAnswer<T> o = oracle::intersect(c.ray, c.tri);
-  if (o.hit && !std::isfinite(o.t)) return;  // beyond T's range: not compared (as [oracle])
   const std::string where = inputs + "\n" + oracle::explain(c.ray, c.tri);
+  if (o.hit && !std::isfinite(o.t)) {
+    require_hit_at_max("triangle exact: a t beyond T's range is a hit at +-max",
+                       raykit::intersect(c.ray, c.tri, raykit::exact), o.t, where);
+    return;
+  }
   const auto exact = raykit::intersect(c.ray, c.tri, raykit::exact);
   require(exact.has_value() == o.hit, "triangle exact agrees with the oracle", where);
   if (exact && !o.coplanar) {
@@ -56,8 +72,11 @@ void check(const families::SphereCase<T>& c, const std::string& inputs) {
 template <class T>
 void check(const families::PlaneCase<T>& c, const std::string& inputs) {
   const oracle::PlaneAnswer<T> o = oracle::intersect(c.ray, c.plane);
-  if (o.hit && !std::isfinite(o.t) && !o.in_plane) return;
   const auto exact = raykit::intersect(c.ray, c.plane, raykit::exact);
+  if (o.hit && !std::isfinite(o.t) && !o.in_plane) {
+    require_hit_at_max("plane exact: a t beyond T's range is a hit at +-max", exact, o.t, inputs);
+    return;
+  }
   require(exact.has_value() == o.hit, "plane exact agrees with the oracle", inputs);
   if (exact && std::isfinite(o.t)) require_close("plane exact t within 2 ulp", exact->t, o.t, inputs);
 }

@@ -52,7 +52,7 @@ std::optional<raykit::TriangleHit<T>> checked(const char* method, const families
 }
 
 // Whether the exact plane parameter t* = n·(a - o) / n·d of the ray's line lies within
-// watertight's rounding of a finite tmin or tmax, the one place triangle.hpp allows its hit/miss
+// watertight's rounding of a finite tmin or tmax, the one place triangle/watertight.hpp allows its hit/miss
 // to depend on the winding (the sums det = U + V + W and T = U Az + V Bz + W Cz round
 // differently for (a, b, c) and (a, c, b)). T/det is a weighted mean of the sheared z
 // coordinates Az, Bz, Cz = (vertex - o)[kz] / d[kz], so its rounding error is relative to
@@ -98,7 +98,7 @@ void check_triangle(const families::TriangleCase<T>& c, const std::string& input
 
   // Winding never changes a no-cull hit (README "Semantics"); Möller–Trumbore is documented to
   // flip within rounding near edges, so it is not held to this; watertight only for a t within
-  // rounding of tmin or tmax (triangle.hpp), decided from the exact t.
+  // rounding of tmin or tmax (triangle/watertight.hpp), decided from the exact t.
   const families::TriangleCase<T> swapped{c.ray, {c.tri.a, c.tri.c, c.tri.b}};
   require(raykit::intersect(swapped.ray, swapped.tri, raykit::watertight).has_value() == watertight.has_value() ||
               exact_t_within_watertight_rounding_of_bounds(c),

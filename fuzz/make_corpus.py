@@ -53,7 +53,7 @@ def families(target, names, selector=lambda family: family):
                   bytes([first]) + parameter_bytes(f"{target}/{family_name}/{precision}"))
 
 
-# tests/triangle_test.cpp, "exact barycentrics with subnormal edge functions" (double)
+# tests/triangle/exact_test.cpp, "exact barycentrics with subnormal edge functions" (double)
 H = float.fromhex
 TRIANGLE_REGRESSIONS = [
     [H("0x1.619b41ffffffdp+3"), H("0x1.d74b4dcp+2"), H("0x1.31d4aap-1"), H("-0x1.8p-1"), H("-0x1p-1"), H("0x0.0000000000006p-1022"),

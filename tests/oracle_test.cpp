@@ -108,6 +108,19 @@ bool accurate(MethodTally& m, T t, T oracle_t, std::initializer_list<std::array<
   return ok;
 }
 
+// DESIGN.md section 3: an exact hit whose t exceeds T's range (the oracle rounds it to +-inf) is
+// reported at t = +-max.
+template <class T, class Hit>
+void check_hit_at_max(Tally& tally, const char* method, const std::optional<Hit>& hit, T oracle_t,
+                      const std::string& described) {
+  MethodTally& m = tally.method(method, true);
+  ++m.cases;
+  if (!hit) ++m.disagreements;
+  if (!hit || hit->t != std::copysign(std::numeric_limits<T>::max(), oracle_t))
+    tally.failure(std::string(method) + ": a t beyond T's range must be a hit at +-max, got " + verdict(hit) + "; " +
+                  described);
+}
+
 // ---- triangles ------------------------------------------------------------------------------
 
 template <class T>
@@ -119,7 +132,7 @@ void check_triangle(Tally& tally, const std::string& where, const TriangleCase<T
     return where + "\n  " + hex(ray) + "\n  " + hex(tri) + "\n" + oracle::explain(ray, tri);
   };
   if (o.hit && !std::isfinite(o.t)) {
-    tally.note(where + ": exact t beyond T's range, not compared");
+    check_hit_at_max(tally, "triangle exact", raykit::intersect(ray, tri, raykit::exact), o.t, describe());
     return;
   }
   const bool off_plane_hit = o.hit && !o.coplanar;
@@ -232,7 +245,7 @@ void check_plane(Tally& tally, const std::string& where, const PlaneCase<T>& c) 
   // only the hit is compared then.
   const bool compare_t = o.hit && std::isfinite(o.t);
   if (o.hit && !std::isfinite(o.t) && !o.in_plane) {
-    tally.note(where + ": exact t beyond T's range, not compared");
+    check_hit_at_max(tally, "plane exact", raykit::intersect(c.ray, c.plane, raykit::exact), o.t, describe());
     return;
   }
   {

@@ -460,7 +460,7 @@ TEST_CASE("the semi-static bound of ray_triangle_edge_signs holds with margin", 
 
 TEST_CASE("the semi-static constant 43 covers the gamma_7 bound", "[unit]") {
   // Rederives the constant of ray_triangle_edge_signs' bound (predicates.hpp) from its error
-  // analysis, in exact rationals: each of the 6 monomials of an edge function carries at most 7
+  // analysis (docs/proofs/edge-filter.md), in exact rationals: each of the 6 monomials of an edge function carries at most 7
   // roundings (two differences, a product, the cross product's subtraction, a product, two
   // additions), so |W~ - W| <= 6 gamma_7 max|d| max|A| max|B|, and with the computed differences
   // (|A| <= |A~| / (1 - u)) K = 6 gamma_7 / (1 - u)^2 in units of m_d m^2. The computed bound

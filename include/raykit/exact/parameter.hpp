@@ -61,7 +61,7 @@ enum class ParameterPosition { outside, at_tmin, inside, at_tmax };
 // infinite bound is compared as the limit it is (tmin = +inf lies after every t*, tmax = -inf
 // before), so it needs no predicate. tmin is asked first, tmax only when tmin does not decide.
 // compare may be a perturbed sign that is never 0 (exact_half_open); then the result is outside
-// or inside.
+// or inside. Proof: docs/proofs/exact-parameter.md#range-decision
 template <class Compare>
 [[nodiscard]] ParameterPosition locate_parameter(double tmin, double tmax,
                                                  const Compare& compare) {
@@ -77,7 +77,7 @@ template <class Compare>
 
 // The t returned for an exact hit whose t* lies in [tmin, tmax] and rounds to t: clamped into
 // the range (the decision was exact, so this removes only rounding), +-max when t* exceeds T's
-// range (the overflow rule above), never -0.
+// range (the overflow rule above), never -0. Proof: docs/proofs/exact-parameter.md#overflow
 template <class T>
 [[nodiscard]] T returned_parameter(T t, T tmin, T tmax) noexcept {
   t = std::min(std::max(t, tmin), tmax);

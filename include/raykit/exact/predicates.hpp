@@ -383,38 +383,15 @@ struct EdgeSigns {
 };
 
 // A semi-static filter (Meyer & Pion 2008; Shewchuk 1997 section 4.2 for the style of bound):
-// one error bound from the magnitudes of the inputs, shared by the three signs, with the
-// exact predicate ray_edge_sign run only for a sign the bound cannot decide.
-//
-// Evaluation (in double, each operation rounded once; -ffp-contract=off):
-//   A = a - o, B = b - o, C = c - o;  P = d x A,  Q = d x B;
-//   W = B . P,  V = -(C . P),  U = C . Q.
-// Algebra: W = d . (A x B) = B . (d x A) = B . P (cyclic triple product); V = d . (C x A) =
-// C . (A x d) = -C . (d x A) = -(C . P); U = d . (B x C) = C . (d x B) = C . Q. So two cross
-// products serve all three edge functions (as Moller-Trumbore shares its pvec and qvec).
-//
-// Error bound. u = 2^-53. Write fl(x op y) = (x op y)(1 + e) with |e| <= u (no underflow;
-// see below). Expanded, W is a sum of 6 monomials +-B_i d_j A_k (i, j, k distinct), where A, B
-// are the exact differences. In the computed W each monomial carries at most 7 rounding
-// factors: the subtraction giving A_k (inputs are not exact differences, even for floats
-// widened to double) and the one giving B_i, the product d_j A_k, the subtraction in the cross
-// product, the product B_i P_i, and at most two additions of the dot product. So
-//   |W~ - W| <= gamma_7 sum |B_i d_j A_k| <= gamma_7 * 6 * max|d| max|A| max|B|,
-//   gamma_7 = 7u / (1 - 7u).
-// In terms of the computed differences, |A_k| <= |A~_k| / (1 - u), so with
-// m = max over the components of |A~|, |B~|, |C~| and m_d = max |d_j| (the same for U, V):
-//   |W~ - W| <= 42u / ((1 - 7u)(1 - u)^2) * m_d m^2 =: K m_d m^2,  K < 42u (1 + 10u).
-// The bound is computed as fl(fl(fl(m_d m) m) * 43u): three roundings, each at most a factor
-// (1 - u) down, so it is >= 43u (1 - u)^3 m_d m^2 > K m_d m^2 + 0.9u m_d m^2. The slack
-// 0.9u m_d m^2 covers underflow: each product's absolute underflow error is <= 2^-1075, which
-// reaches W as at most (3m + 2) 2^-1074 (1 + 8u) in total (six first-level products, each
-// pair's through a subtraction then scaled by |B~_i| <= m, and three second-level ones). With
-// m_d m >= 2^-900 and m_d m^2 >= 2^-900: 0.9u m_d m^2 >= 0.9 * 2^-953 max(m, 1), far above
-// (3m + 2) 2^-1073. No overflow: every intermediate is at most 3 m_d m^2 (1 + 8u) or
-// 2 m_d m (1 + 2u), finite when m_d m, m_d m^2 <= 2^1000 (and m, m_d finite). Outside those ranges (or with non-finite inputs) the filter is skipped
-// and each sign comes from ray_edge_sign (which is exact for every finite input).
-// Then |W~| > bound implies sign(W) = sign(W~); likewise for U and V.
-// 43: the constant of the bound fl(fl(fl(m_d m) m) * 43u), rederived from the analysis above by
+// one error bound from the magnitudes of the inputs, shared by the three signs, with the exact
+// predicate ray_edge_sign run only for a sign the bound cannot decide. In double, each
+// operation rounded once (-ffp-contract=off): A = a - o, B = b - o, C = c - o; P = d x A,
+// Q = d x B; W = B . P, V = -(C . P), U = C . Q (two cross products serve all three, as
+// Moller-Trumbore shares its pvec and qvec). With m = the largest component of |A~|, |B~|, |C~|
+// and m_d = max |d_j|: |X~ - X| <= fl(fl(fl(m_d m) m) * 43u) for X = U, V, W when
+// m_d m, m_d m^2 lie in [2^-900, 2^1000]; outside (or for non-finite inputs) the bound is +inf
+// and every sign comes from ray_edge_sign (exact for every finite input). |X~| > bound implies
+// sign(X) = sign(X~). Proof: docs/proofs/edge-filter.md; the constant 43 is rederived by
 // tests/predicates_test.cpp ("the semi-static constant 43 covers the gamma_7 bound").
 inline constexpr double edge_filter_constant = 43;
 

@@ -179,6 +179,7 @@ struct CoplanarEntry {
 // before any t work; U = V = W = 0 is coplanar or degenerate; otherwise a hit iff t* lies in
 // [tmin, tmax] (then n·d != 0: same-signed terms cannot cancel). Culling reads the facing from
 // the exact sign of n·d; a coplanar hit has no facing and is never culled.
+// Proof: docs/proofs/triangle-exact.md#the-decision
 struct ExactDecision {
   TriangleRelation relation = TriangleRelation::miss;
   exact_arithmetic::EdgeSigns signs{};
@@ -209,9 +210,9 @@ struct ExactDecision {
 // b0 = U / (n·d), b1 = V / (n·d), b2 = W / (n·d), each within 1 ulp of its correctly rounded
 // value (rounded_quotient); an exactly zero edge function gives an exactly zero barycentric.
 // U, V, W are the semi-static filter's own double values when its bound meets value_tolerance
-// (meets_tolerance: float T on nearly every hit, never double T), else scaled_value_of;
-// n·d = U + V + W (like signs: as accurate as they are). Proof:
-// docs/proofs/triangle-exact.md#t-and-barycentrics
+// (meets_tolerance: only for float T, and only where U, V, W are not tiny against the filter's
+// scale max|d| m^2; proof: docs/proofs/exact-parameter.md#edge-filter-values), else
+// scaled_value_of; n·d = U + V + W (like signs: as accurate as they are). Proof: docs/proofs/triangle-exact.md#t-and-barycentrics
 template <class T>
 [[nodiscard]] TriangleHit<T> plane_crossing_hit(const ExactInput& in,
                                                 const exact_arithmetic::EdgeSigns& signs) noexcept {

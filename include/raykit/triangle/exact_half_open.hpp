@@ -52,6 +52,7 @@ namespace detail {
 
 // The perturbed sign of n·(a - o') - t n·d' at a bound: the exact sign, or when it is zero
 // (t* == t exactly) the next coefficients -n_x, -n_y, -n_z.
+// Proof: docs/proofs/triangle-exact.md#perturbed-range-test
 [[nodiscard]] inline int perturbed_parameter_sign(const ExactInput& in, int exact_sign) noexcept {
   if (exact_sign != 0) return exact_sign;
   for (std::size_t k = 0; k < 3; ++k)
@@ -66,6 +67,7 @@ namespace detail {
 // triangle's plane never hits, nor does a degenerate triangle or a segment with tmin == tmax;
 // from a point of the surface the parity of hits is the same in every direction. Culling reads
 // the facing from the sign of n·d (nonzero for every hit).
+// Proof: docs/proofs/triangle-exact.md#consequences
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri,
                                                       exact_half_open_t,
