@@ -2,19 +2,10 @@
 // default method. The methods' tests are in tests/plane/.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <limits>
-#include <random>
-#include <vector>
-
+#include "plane/plane_cases.hpp"
 #include "raykit/plane.hpp"
 
-using raykit::intersect;
-using raykit::Plane;
-using raykit::Ray;
-using raykit::Vec3;
+using namespace plane_cases;
 
 TEMPLATE_TEST_CASE("plane constructors", "[unit]", float, double) {
   using T = TestType;

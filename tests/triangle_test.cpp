@@ -262,29 +262,18 @@ TEMPLATE_TEST_CASE("triangle: extreme scale", "[special]", float, double) {
       check_miss(Ray<T>{s * Vec3<T>{3, 3, 5}, {0, 0, -1}}, tri, method);
     });
   }
-  // Decimal scales (1e-8 / 1e8 in float, 1e-20 / 1e20 in double) of a well-conditioned oblique
-  // case, against the long double reference with the accuracy test's bounds.
-  const T decimal = std::is_same_v<T, float> ? T(1e8) : T(1e20);
-  const Triangle<T> base{{0.1, -0.2, 0.3}, {1.7, 0.1, -0.4}, {-0.3, 1.9, 0.2}};
-  const Vec3<T> target = T(0.3) * base.a + T(0.45) * base.b + T(0.25) * base.c;
-  const Vec3<T> origin = target + Vec3<T>{0.7, -1.3, 4.1};
-  for (T s : {decimal, T(1) / decimal}) {
-    const Triangle<T> tri{s * base.a, s * base.b, s * base.c};
-    for (bool scale_dir : {false, true}) {
-      const Vec3<T> o = s * origin;
-      const Vec3<T> d = scale_dir ? s * (target - origin) : target - origin;
-      const Ray<T> ray{o, d};
-      const Reference ref = reference(ray, tri);
-      for_each_method([&](auto method, const char* name) {
-        INFO(name << " scale " << s << " dir scaled " << scale_dir);
-        const Hit<T> hit = raykit::intersect(ray, tri, method);
-        REQUIRE(hit);
-        const Bounds bound = bounds<T>(name);
-        CHECK(raykit_test::error_in_ulp(hit->t, ref.t) <= bound.t_ulp);
-        CHECK(std::abs(L(hit->b0) - ref.b0) <= bound.weight);
-        CHECK(std::abs(L(hit->b1) - ref.b1) <= bound.weight);
-        CHECK(std::abs(L(hit->b2) - ref.b2) <= bound.weight);
-      });
-    }
-  }
+  // Decimal scales against the long double reference with the accuracy test's bounds.
+  for_each_decimal_scale<T>([&](const Ray<T>& ray, const Triangle<T>& tri, T s, bool scale_dir) {
+    const Reference ref = reference(ray, tri);
+    for_each_method([&](auto method, const char* name) {
+      INFO(name << " scale " << s << " dir scaled " << scale_dir);
+      const Hit<T> hit = raykit::intersect(ray, tri, method);
+      REQUIRE(hit);
+      const Bounds bound = bounds<T>(name);
+      CHECK(raykit_test::error_in_ulp(hit->t, ref.t) <= bound.t_ulp);
+      CHECK(std::abs(L(hit->b0) - ref.b0) <= bound.weight);
+      CHECK(std::abs(L(hit->b1) - ref.b1) <= bound.weight);
+      CHECK(std::abs(L(hit->b2) - ref.b2) <= bound.weight);
+    });
+  });
 }

@@ -9,13 +9,8 @@
 #include <vector>
 
 #include "plane/plane_cases.hpp"
-#include "raykit/plane.hpp"
 
-using raykit::intersect;
-using raykit::Plane;
-using raykit::Ray;
-using raykit::Vec3;
-using plane_cases::plane_t_errors;
+using namespace plane_cases;
 
 TEMPLATE_TEST_CASE("plane naive: worked examples", "[unit]", float, double) {
   using T = TestType;

@@ -1,4 +1,5 @@
-// The shared helper of the plane tests (tests/plane/*_test.cpp): the accuracy family.
+// The shared part of the plane tests (tests/plane_test.cpp, tests/plane/*_test.cpp): the names
+// they use and the accuracy family.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,7 @@
 
 namespace plane_cases {
 
+using raykit::intersect;
 using raykit::Plane;
 using raykit::Ray;
 using raykit::Vec3;

@@ -370,28 +370,20 @@ TEMPLATE_TEST_CASE("triangle: exact at extreme scales", "[special]", float, doub
                     T(1), {0.75, 0, 0.25});
     check_relation(Ray<T>{s * Vec3<T>{0, 4, 5}, {0, 0, -1}}, tri, TriangleRelation::vertex);
   }
-  // Decimal scales (1e-8 / 1e8 float, 1e-20 / 1e20 double) of a well-conditioned oblique case
-  // against the long double reference: within 2 ulp (plus the reference's own tiny error).
-  const T decimal = std::is_same_v<T, float> ? T(1e8) : T(1e20);
-  const Triangle<T> base{{0.1, -0.2, 0.3}, {1.7, 0.1, -0.4}, {-0.3, 1.9, 0.2}};
-  const Vec3<T> target = T(0.3) * base.a + T(0.45) * base.b + T(0.25) * base.c;
-  const Vec3<T> origin = target + Vec3<T>{0.7, -1.3, 4.1};
-  for (T s : {decimal, T(1) / decimal}) {
-    const Triangle<T> tri{s * base.a, s * base.b, s * base.c};
-    for (bool scale_dir : {false, true}) {
-      const Ray<T> ray{s * origin, scale_dir ? s * (target - origin) : target - origin};
-      const Reference ref = reference(ray, tri);
-      for_each_exact_method([&](auto method, const char* name) {
-        INFO(name << " scale " << s << " dir scaled " << scale_dir);
-        const Hit<T> hit = raykit::intersect(ray, tri, method);
-        REQUIRE(hit);
-        CHECK(raykit_test::error_in_ulp(hit->t, ref.t) <= 2);
-        CHECK(raykit_test::error_in_ulp(hit->b0, ref.b0) <= 2);
-        CHECK(raykit_test::error_in_ulp(hit->b1, ref.b1) <= 2);
-        CHECK(raykit_test::error_in_ulp(hit->b2, ref.b2) <= 2);
-      });
-    }
-  }
+  // Decimal scales against the long double reference: within 2 ulp (plus the reference's own
+  // tiny error).
+  for_each_decimal_scale<T>([&](const Ray<T>& ray, const Triangle<T>& tri, T s, bool scale_dir) {
+    const Reference ref = reference(ray, tri);
+    for_each_exact_method([&](auto method, const char* name) {
+      INFO(name << " scale " << s << " dir scaled " << scale_dir);
+      const Hit<T> hit = raykit::intersect(ray, tri, method);
+      REQUIRE(hit);
+      CHECK(raykit_test::error_in_ulp(hit->t, ref.t) <= 2);
+      CHECK(raykit_test::error_in_ulp(hit->b0, ref.b0) <= 2);
+      CHECK(raykit_test::error_in_ulp(hit->b1, ref.b1) <= 2);
+      CHECK(raykit_test::error_in_ulp(hit->b2, ref.b2) <= 2);
+    });
+  });
 }
 
 TEMPLATE_TEST_CASE("triangle: exact t and barycentrics against long double", "[special]", float,

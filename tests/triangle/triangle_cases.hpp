@@ -163,6 +163,21 @@ Case<T> well_conditioned_case(std::mt19937_64& random) {
   }
 }
 
+// A well-conditioned oblique case at decimal scales (1e-8 / 1e8 in float, 1e-20 / 1e20 in
+// double), the direction scaled with the coordinates or not: f(ray, tri, scale, dir_scaled).
+template <class T, class F>
+void for_each_decimal_scale(F&& f) {
+  const T decimal = std::is_same_v<T, float> ? T(1e8) : T(1e20);
+  const Triangle<T> base{{0.1, -0.2, 0.3}, {1.7, 0.1, -0.4}, {-0.3, 1.9, 0.2}};
+  const Vec3<T> target = T(0.3) * base.a + T(0.45) * base.b + T(0.25) * base.c;
+  const Vec3<T> origin = target + Vec3<T>{0.7, -1.3, 4.1};
+  for (T s : {decimal, T(1) / decimal}) {
+    const Triangle<T> tri{s * base.a, s * base.b, s * base.c};
+    for (bool scale_dir : {false, true})
+      f(Ray<T>{s * origin, scale_dir ? s * (target - origin) : target - origin}, tri, s, scale_dir);
+  }
+}
+
 template <class T>
 std::array<T, 3> weights_of(const TriangleHit<T>& hit) {
   return {hit.b0, hit.b1, hit.b2};

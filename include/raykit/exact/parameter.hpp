@@ -1,5 +1,5 @@
 // raykit — an exact rational hit parameter t* = N / D, decided against [tmin, tmax] and rounded
-// into it: the last step of every exact method (triangle, plane, polygon, sphere).
+// into it: the last step of the triangle, plane and polygon exact methods.
 //
 //   value_tolerance<T>                the relative accuracy asked of N and D (scaled_value_of)
 //   rounded_quotient<T>(N, D)         t* rounded to T, within 1 ulp of the correctly rounded t*
@@ -37,7 +37,7 @@ inline constexpr double value_tolerance = std::is_same_v<T, float> ? 0x1p-30 : 0
 // numerator / denominator rounded to T, for operands within relative value_tolerance<T> of exact
 // values N and D: within 1 ulp of the correctly rounded N / D, at any magnitude. Double:
 // divide_rounded<double>. Float, with both exponents 0 and both his normal (always so for float
-// inputs): one double division, five times cheaper than divide_rounded<float>; otherwise
+// inputs): one double division instead of divide_rounded<float>'s double-double one; otherwise
 // divide_rounded<float>. Overflow gives +-inf (returned_parameter turns it into +-max),
 // underflow a subnormal or 0. Proof: docs/proofs/exact-parameter.md#rounded-quotient
 template <class T>
@@ -172,7 +172,7 @@ template <class T, class SignAt, class Root>
 
 namespace raykit::detail {
 
-// The names polygon.hpp and sphere.hpp call.
+// The names polygon.hpp and sphere.hpp call, kept in raykit::detail.
 using exact_arithmetic::first_finite_parameter;
 using exact_arithmetic::linear_root_in_range;
 using exact_arithmetic::RationalParameter;
