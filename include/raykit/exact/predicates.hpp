@@ -181,6 +181,92 @@ struct PlaneValueAt {
   }
 };
 
+// The triangle's values. (u x v)[axis], for vectors of any number type.
+template <class U, class V>
+[[nodiscard]] constexpr auto cross_component(const Vec3<U>& u, const Vec3<V>& v, std::size_t axis) noexcept {
+  const std::size_t i = (axis + 1) % 3, j = (axis + 2) % 3;
+  return u[i] * v[j] - u[j] * v[i];
+}
+// RayEdge's polynomial d . ((p - o) x (q - o)) evaluated as d . ((p - o) x (q - p)), for its
+// value: for a small triangle far from the origin p - o and q - o are long and nearly parallel
+// and their cross product cancels (error ~ u |d| |p - o|^2), while with the short edge q - p
+// the error is of the order of the value's own scale |d| |p - o| |q - p|, so the Filtered stage
+// meets float's tolerance.
+struct RayEdgeValue {
+  template <class P, class V>
+  auto operator()(const Vec3<P>& o, const Vec3<V>& d, const Vec3<P>& p, const Vec3<P>& q) const {
+    return dot(d, cross(p - o, q - p));
+  }
+};
+// A ray lying in a triangle's plane, in the projection that drops `axis`: for edge (p, q) the
+// edge function along the ray is E(t) = ((q - p) x (o + t d - p))[axis] = alpha + t beta.
+struct CoplanarAlpha {  // alpha = ((q - p) x (o - p))[axis]
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<P>& o) const {
+    return cross_component(q - p, o - p, axis);
+  }
+};
+struct CoplanarBeta {  // beta = ((q - p) x d)[axis]
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<V>& d) const {
+    return cross_component(q - p, d, axis);
+  }
+};
+struct CoplanarEdgeAt {  // E(t) = alpha + t beta
+  std::size_t axis;
+  template <class P, class V, class S>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<P>& o, const Vec3<V>& d, const S& t) const {
+    return CoplanarAlpha{axis}(p, q, o) + t * CoplanarBeta{axis}(p, q, d);
+  }
+};
+// alpha_f beta_e - alpha_e beta_f for edges e = (pe, qe), f = (pf, qf): beta_e beta_f times the
+// difference of their bounds -alpha_e/beta_e - (-alpha_f/beta_f), and beta_e times E_f at the
+// bound of e.
+struct CoplanarBoundDifference {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& pe, const Vec3<P>& qe, const Vec3<P>& pf, const Vec3<P>& qf, const Vec3<P>& o,
+                  const Vec3<V>& d) const {
+    return CoplanarAlpha{axis}(pf, qf, o) * CoplanarBeta{axis}(pe, qe, d) -
+           CoplanarAlpha{axis}(pe, qe, o) * CoplanarBeta{axis}(pf, qf, d);
+  }
+};
+// ((b - a) x (c - a))[axis]: the projected triangle's doubled signed area.
+struct ProjectedArea {
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& a, const Vec3<P>& b, const Vec3<P>& c) const {
+    return cross_component(b - a, c - a, axis);
+  }
+};
+// beta of edge (p, q) times the projected area of abc.
+struct CoplanarBetaTimesArea {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<P>& p, const Vec3<P>& q, const Vec3<V>& d, const Vec3<P>& a, const Vec3<P>& b,
+                  const Vec3<P>& c) const {
+    return CoplanarBeta{axis}(p, q, d) * ProjectedArea{axis}(a, b, c);
+  }
+};
+// The coefficients of the symbolically perturbed edge function (triangle/exact_half_open.hpp):
+// (d x (q - p))[axis] and ((p - o) x (q - o))[axis].
+struct DirectionCrossEdge {
+  std::size_t axis;
+  template <class P, class V>
+  auto operator()(const Vec3<V>& d, const Vec3<P>& p, const Vec3<P>& q) const {
+    return cross_component(d, q - p, axis);
+  }
+};
+struct EdgeMoment {
+  std::size_t axis;
+  template <class P>
+  auto operator()(const Vec3<P>& o, const Vec3<P>& p, const Vec3<P>& q) const {
+    return cross_component(p - o, q - o, axis);
+  }
+};
+
 }  // namespace polynomials
 
 [[nodiscard]] inline int ray_edge_sign(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& p,
@@ -297,37 +383,18 @@ struct EdgeSigns {
 };
 
 // A semi-static filter (Meyer & Pion 2008; Shewchuk 1997 section 4.2 for the style of bound):
-// one error bound from the magnitudes of the inputs, shared by the three signs, with the
-// exact predicate ray_edge_sign run only for a sign the bound cannot decide.
-//
-// Evaluation (in double, each operation rounded once; -ffp-contract=off):
-//   A = a - o, B = b - o, C = c - o;  P = d x A,  Q = d x B;
-//   W = B . P,  V = -(C . P),  U = C . Q.
-// Algebra: W = d . (A x B) = B . (d x A) = B . P (cyclic triple product); V = d . (C x A) =
-// C . (A x d) = -C . (d x A) = -(C . P); U = d . (B x C) = C . (d x B) = C . Q. So two cross
-// products serve all three edge functions (as Moller-Trumbore shares its pvec and qvec).
-//
-// Error bound. u = 2^-53. Write fl(x op y) = (x op y)(1 + e) with |e| <= u (no underflow;
-// see below). Expanded, W is a sum of 6 monomials +-B_i d_j A_k (i, j, k distinct), where A, B
-// are the exact differences. In the computed W each monomial carries at most 7 rounding
-// factors: the subtraction giving A_k (inputs are not exact differences, even for floats
-// widened to double) and the one giving B_i, the product d_j A_k, the subtraction in the cross
-// product, the product B_i P_i, and at most two additions of the dot product. So
-//   |W~ - W| <= gamma_7 sum |B_i d_j A_k| <= gamma_7 * 6 * max|d| max|A| max|B|,
-//   gamma_7 = 7u / (1 - 7u).
-// In terms of the computed differences, |A_k| <= |A~_k| / (1 - u), so with
-// m = max over the components of |A~|, |B~|, |C~| and m_d = max |d_j| (the same for U, V):
-//   |W~ - W| <= 42u / ((1 - 7u)(1 - u)^2) * m_d m^2 =: K m_d m^2,  K < 42u (1 + 10u).
-// The bound is computed as fl(fl(fl(m_d m) m) * 43u): three roundings, each at most a factor
-// (1 - u) down, so it is >= 43u (1 - u)^3 m_d m^2 > K m_d m^2 + 0.9u m_d m^2. The slack
-// 0.9u m_d m^2 covers underflow: each product's absolute underflow error is <= 2^-1075, which
-// reaches W as at most (3m + 2) 2^-1074 (1 + 8u) in total (six first-level products, each
-// pair's through a subtraction then scaled by |B~_i| <= m, and three second-level ones). With
-// m_d m >= 2^-900 and m_d m^2 >= 2^-900: 0.9u m_d m^2 >= 0.9 * 2^-953 max(m, 1), far above
-// (3m + 2) 2^-1073. No overflow: every intermediate is at most 3 m_d m^2 (1 + 8u) or
-// 2 m_d m (1 + 2u), finite when m_d m, m_d m^2 <= 2^1000 (and m, m_d finite). Outside those ranges (or with non-finite inputs) the filter is skipped
-// and each sign comes from ray_edge_sign (which is exact for every finite input).
-// Then |W~| > bound implies sign(W) = sign(W~); likewise for U and V.
+// one error bound from the magnitudes of the inputs, shared by the three signs, with the exact
+// predicate ray_edge_sign run only for a sign the bound cannot decide. In double, each
+// operation rounded once (-ffp-contract=off): A = a - o, B = b - o, C = c - o; P = d x A,
+// Q = d x B; W = B . P, V = -(C . P), U = C . Q (two cross products serve all three, as
+// Moller-Trumbore shares its pvec and qvec). With m = the largest component of |A~|, |B~|, |C~|
+// and m_d = max |d_j|: |X~ - X| <= fl(fl(fl(m_d m) m) * 43u) for X = U, V, W when
+// m_d m, m_d m^2 lie in [2^-900, 2^1000]; outside (or for non-finite inputs) the bound is +inf
+// and every sign comes from ray_edge_sign (exact for every finite input). |X~| > bound implies
+// sign(X) = sign(X~). Proof: docs/proofs/edge-filter.md; the constant 43 is rederived by
+// tests/predicates_test.cpp ("the semi-static constant 43 covers the gamma_7 bound").
+inline constexpr double edge_filter_constant = 43;
+
 [[nodiscard]] inline EdgeSigns ray_triangle_edge_signs(const Vec3<double>& o, const Vec3<double>& d,
                                                        const Vec3<double>& a, const Vec3<double>& b,
                                                        const Vec3<double>& c) noexcept {
@@ -356,7 +423,7 @@ struct EdgeSigns {
   const double d_m_m = d_m * m;
   // False for NaN too (every comparison with NaN is false).
   const bool in_range = d_m >= 0x1p-900 && d_m_m >= 0x1p-900 && d_m <= 0x1p1000 && d_m_m <= 0x1p1000;
-  const double bound = in_range ? 43 * 0x1p-53 * d_m_m : INFINITY;
+  const double bound = in_range ? edge_filter_constant * 0x1p-53 * d_m_m : INFINITY;
   EdgeSigns result{0, 0, 0, U, V, W, bound};
   int decided = 0;
   if (U > bound) {
