@@ -2,6 +2,7 @@
 //
 //   intersect(ray, plane [, raykit::naive])   the seed's formula (plane/naive.hpp), the default
 //   intersect(ray, plane, raykit::exact)      exact decisions (plane/exact.hpp)
+//   spawn_ray, spawn_ray_to                   leaving a hit without re-hitting (plane/spawn.hpp)
 //
 // Include plane/naive.hpp alone for the naive method without the exact arithmetic.
 #pragma once
@@ -10,6 +11,7 @@
 
 #include "raykit/plane/exact.hpp"
 #include "raykit/plane/naive.hpp"
+#include "raykit/plane/spawn.hpp"
 #include "raykit/plane/types.hpp"
 
 namespace raykit {

@@ -9,6 +9,7 @@
 //                 triangles: the boundary and every internal diagonal are inside; non-simple
 //                 input gets the crossings test (polygon/triangulated.hpp, also triangulate());
 //   exact         exact decisions, boundary included, t within 2 ulp (polygon/exact.hpp).
+// spawn_ray and spawn_ray_to leave a hit without re-hitting the polygon (polygon/spawn.hpp).
 // `projected` and `exact` share one even-odd traversal with a boundary policy (polygon/even_odd.hpp).
 // Zero-area polygons never hit: fewer than 3 vertices, a null pointer, a non-finite vertex, or
 // a zero (exactly, for `exact`) or non-finite Newell normal (collinear or coincident vertices,
@@ -23,6 +24,7 @@
 #include "raykit/polygon/projected.hpp"
 #include "raykit/polygon/triangulated.hpp"
 #include "raykit/polygon/exact.hpp"
+#include "raykit/polygon/spawn.hpp"
 #include "raykit/ray.hpp"
 
 namespace raykit {

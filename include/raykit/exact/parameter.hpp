@@ -169,16 +169,3 @@ template <class T, class SignAt, class Root>
 }
 
 }  // namespace raykit::exact_arithmetic
-
-namespace raykit::detail {
-
-// The names polygon.hpp and sphere.hpp call, kept in raykit::detail.
-using exact_arithmetic::first_finite_parameter;
-using exact_arithmetic::linear_root_in_range;
-using exact_arithmetic::RationalParameter;
-// Transitional: the old name of exact_arithmetic::value_tolerance, until polygon.hpp and
-// sphere.hpp call value_tolerance; then delete it.
-template <class T>
-inline constexpr double exact_value_tolerance = exact_arithmetic::value_tolerance<T>;
-
-}  // namespace raykit::detail

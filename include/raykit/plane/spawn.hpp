@@ -16,7 +16,7 @@
 
 #include "raykit/exact/predicates.hpp"
 #include "raykit/offset.hpp"
-#include "raykit/plane.hpp"
+#include "raykit/plane/types.hpp"
 #include "raykit/ray.hpp"
 #include "raykit/rounding.hpp"
 #include "raykit/vec.hpp"

@@ -27,7 +27,7 @@
 #include "raykit/exact/sign.hpp"
 
 #include "raykit/methods.hpp"
-#include "raykit/plane.hpp"
+#include "raykit/exact/parameter.hpp"
 #include "raykit/polygon/even_odd.hpp"
 #include "raykit/polygon/types.hpp"
 #include "raykit/projection.hpp"
@@ -224,12 +224,11 @@ template <class T>
     previous = current;
   }
   if (!first || bound_versus(ray.tmax, *first) < 0) return std::nullopt;
-  constexpr double tolerance = exact_value_tolerance<T>;
-  const T t = exact_arithmetic::divide_rounded<T>(
+  constexpr double tolerance = exact_arithmetic::value_tolerance<T>;
+  const T t = exact_arithmetic::rounded_quotient<T>(
       exact_arithmetic::scaled_value_of(tolerance, numerator, first->p, first->q, o),
       exact_arithmetic::scaled_value_of(tolerance, denominator, first->p, first->q, d));
-  if (!std::isfinite(t)) return std::nullopt;
-  return positive_zero(std::clamp(t, ray.tmin, ray.tmax));
+  return exact_arithmetic::returned_parameter(t, ray.tmin, ray.tmax);
 }
 
 }  // namespace detail
@@ -237,7 +236,7 @@ template <class T>
 // The definition at the top of this header, decided with exact signs only: N·d and
 // L(t) = N·(v_0 - o) - t N·d are fan sums over the fan of v_0 (exact_arithmetic::FanSum of the
 // predicates' NormalDot, PlaneNumerator and PlaneParameterCompare); t* is placed in [tmin, tmax]
-// by the plane's detail::linear_root_in_range (L has slope -N·d). O(count) predicates (O(count)
+// by exact_arithmetic::linear_root_in_range (L has slope -N·d). O(count) predicates (O(count)
 // more for a coplanar ray); no allocation. Proof: docs/proofs/polygon-exact.md#decision
 template <class T>
 [[nodiscard]] std::optional<PolygonHit<T>> intersect(const Ray<T>& ray,
@@ -274,10 +273,10 @@ template <class T>
     return detail::fan_sum(polygon, polynomials::PlaneParameterCompare{}, o, d, t).sign();
   };
   const auto root = [&] {
-    constexpr double tolerance = detail::exact_value_tolerance<T>;
-    return detail::RationalParameter{numerator.value(tolerance), denominator.value(tolerance)};
+    constexpr double tolerance = exact_arithmetic::value_tolerance<T>;
+    return exact_arithmetic::RationalParameter{numerator.value(tolerance), denominator.value(tolerance)};
   };
-  const std::optional<T> t = detail::linear_root_in_range(ray, -denominator_sign, sign_at, root);
+  const std::optional<T> t = exact_arithmetic::linear_root_in_range(ray, -denominator_sign, sign_at, root);
   if (!t) return std::nullopt;
   return PolygonHit<T>{*t};
 }

@@ -21,11 +21,13 @@
 #include <optional>
 
 #include "raykit/exact/double_double.hpp"
+#include "raykit/exact/fan_sum.hpp"
+#include "raykit/exact/parameter.hpp"
 #include "raykit/exact/predicates.hpp"
 #include "raykit/offset.hpp"
-#include "raykit/plane.hpp"
 #include "raykit/plane/spawn.hpp"
-#include "raykit/polygon.hpp"
+#include "raykit/polygon/exact.hpp"
+#include "raykit/polygon/types.hpp"
 #include "raykit/ray.hpp"
 #include "raykit/rounding.hpp"
 #include "raykit/vec.hpp"
@@ -43,7 +45,7 @@ template <class T>
                      [](const Vec3<T>& v) { return is_finite(v); });
 }
 
-// The exact Newell normal's component `axis` to relative exact_value_tolerance<T> (exactly 0
+// The exact Newell normal's component `axis` to relative exact_arithmetic::value_tolerance<T> (exactly 0
 // when it is 0): a fan sum of the triangle normals (v_i - v0) x (v_{i+1} - v0).
 template <class T>
 [[nodiscard]] exact_arithmetic::ScaledDoubleDouble newell_component(const PolygonView<T>& polygon,
@@ -51,7 +53,7 @@ template <class T>
   const auto component = [axis](const auto& v0, const auto& vi, const auto& vj) {
     return exact_arithmetic::polynomials::TriangleNormal{}(v0, vi, vj)[axis];
   };
-  return FanSum(polygon, component).value(exact_value_tolerance<T>);
+  return detail::fan_sum(polygon, component).value(exact_arithmetic::value_tolerance<T>);
 }
 
 // |x|, x a scaled double-double.
@@ -85,7 +87,7 @@ template <class T>
   // The exact plane: numerator = N·(v0 - point), so side N·(point - v0) = -side numerator.
   const Vec3<double> at = convert<double>(point);
   const ea::ScaledDoubleDouble numerator =
-      FanSum(polygon, ea::polynomials::PlaneNumerator{}, at).value(exact_value_tolerance<T>);
+      detail::fan_sum(polygon, ea::polynomials::PlaneNumerator{}, at).value(exact_arithmetic::value_tolerance<T>);
   if (side * numerator.significand.hi >= 0) {
     const T ratio = ea::divide_rounded<T>(magnitude_of(numerator), magnitude_of(normal_component));
     offset = (1 + 8 * unit_roundoff<T>) * ratio + 4 * tiny;
@@ -103,7 +105,7 @@ template <class T>
 [[nodiscard]] int polygon_numerator_sign(const PolygonView<T>& polygon, const Vec3<T>& x) noexcept {
   if (!has_finite_vertices(polygon) || !is_finite(x)) return 0;
   const Vec3<double> at = convert<double>(x);
-  return FanSum(polygon, exact_arithmetic::polynomials::PlaneNumerator{}, at).sign();
+  return detail::fan_sum(polygon, exact_arithmetic::polynomials::PlaneNumerator{}, at).sign();
 }
 
 }  // namespace detail
@@ -120,7 +122,7 @@ template <class T>
   if (detail::has_finite_vertices(polygon) && is_finite(direction)) {
     const Vec3<double> along = convert<double>(direction);
     const int direction_side =
-        detail::FanSum(polygon, exact_arithmetic::polynomials::NormalDot{}, along).sign();
+        detail::fan_sum(polygon, exact_arithmetic::polynomials::NormalDot{}, along).sign();
     if (direction_side != 0) side = direction_side;
   }
   return Ray<T>{detail::offset_from_polygon(polygon, point_at(ray, hit.t), side), direction};

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "raykit/methods.hpp"
-#include "raykit/plane.hpp"
+#include "raykit/plane/naive.hpp"
 #include "raykit/projection.hpp"
 #include "raykit/ray.hpp"
 #include "raykit/vec.hpp"

@@ -13,7 +13,7 @@
 #include "raykit/exact/double_double.hpp"
 #include "raykit/exact/predicates.hpp"
 #include "raykit/methods.hpp"
-#include "raykit/plane.hpp"  // detail::exact_value_tolerance
+#include "raykit/exact/parameter.hpp"
 #include "raykit/ray.hpp"
 #include "raykit/sphere/types.hpp"
 #include "raykit/vec.hpp"
@@ -30,33 +30,30 @@ inline constexpr auto squared_length = [](const auto& v) { return dot(v, v); };
 enum class SphereRoot { near_root, far_root, tangent };
 
 // That root of the exact quadratic, rounded to T within 2 ulp of the correctly rounded value:
-// A, b, C and b^2 - AC from scaled_value_of (relative exact_value_tolerance<T> at any
+// A, b, C and b^2 - AC from scaled_value_of (relative value_tolerance<T> at any
 // magnitude), the root formed in scaled double-double with Press et al.'s selection (Numerical
 // Recipes, section 5.6), q = -(b + sign(b) sqrt(b^2 - AC)), near and far root q/A and C/q in
-// the order sign(b) gives, the tangent root -b/A, each rounded once by divide_rounded.
+// the order sign(b) gives, the tangent root -b/A, each rounded once by rounded_quotient.
 // Proof: docs/proofs/sphere.md#exact-root. A root beyond T's range rounds to +-inf.
 template <class T>
 [[nodiscard]] T rounded_sphere_root(const Vec3<double>& o, const Vec3<double>& d,
                                     const Vec3<double>& c, double r, SphereRoot which) noexcept {
   namespace ea = exact_arithmetic;
-  constexpr double tolerance = exact_value_tolerance<T>;
+  constexpr double tolerance = ea::value_tolerance<T>;
   const ea::ScaledDoubleDouble a = ea::scaled_value_of(tolerance, squared_length, d);
   const ea::ScaledDoubleDouble b = ea::scaled_value_of(tolerance, ea::polynomials::SphereB{}, o, d, c);
-  const auto negated = [](const ea::ScaledDoubleDouble& x) {
-    return ea::ScaledDoubleDouble{{-x.significand.hi, -x.significand.lo}, x.exponent};
-  };
-  if (which == SphereRoot::tangent) return ea::divide_rounded<T>(negated(b), a);
+  if (which == SphereRoot::tangent) return ea::rounded_quotient<T>(ea::negated(b), a);
   // The relative bound makes b's sign exact, so b.hi's sign is sign(b); b == 0 takes the
   // positive branch (q = -sqrt(discriminant), q/A the near root, C/q the far one).
   const ea::ScaledDoubleDouble root_of_discriminant =
       ea::sqrt(ea::scaled_value_of(tolerance, ea::polynomials::SphereDiscriminant{}, o, d, c, r));
   const bool b_negative = b.significand.hi < 0;
-  const ea::ScaledDoubleDouble q = negated(ea::like_signed_sum(
-      b, b_negative ? negated(root_of_discriminant) : root_of_discriminant, {}));
+  const ea::ScaledDoubleDouble q = ea::negated(ea::like_signed_sum(
+      b, b_negative ? ea::negated(root_of_discriminant) : root_of_discriminant, {}));
   // b >= 0: q < 0, q/A <= C/q. b < 0: q > 0, C/q <= q/A.
   const bool over_a = (which == SphereRoot::near_root) != b_negative;
-  if (over_a) return ea::divide_rounded<T>(q, a);
-  return ea::divide_rounded<T>(ea::scaled_value_of(tolerance, ea::polynomials::SphereC{}, o, c, r), q);
+  if (over_a) return ea::rounded_quotient<T>(q, a);
+  return ea::rounded_quotient<T>(ea::scaled_value_of(tolerance, ea::polynomials::SphereC{}, o, c, r), q);
 }
 
 // A bound on |t| for every root of the quadratic and its vertex -b/A: 8 (max|o_i| + max|c_i| + r)
@@ -198,8 +195,7 @@ template <class T>
   if (!choice) return std::nullopt;
   if (choice->at_bound) return SphereHit<T>{positive_zero(*choice->at_bound), choice->entering};
   const T t = detail::rounded_sphere_root<T>(o, d, c, r, choice->root);
-  if (!std::isfinite(t)) return std::nullopt;
-  return SphereHit<T>{positive_zero(std::clamp(t, ray.tmin, ray.tmax)), choice->entering};
+  return SphereHit<T>{exact_arithmetic::returned_parameter(t, ray.tmin, ray.tmax), choice->entering};
 }
 
 }  // namespace raykit
