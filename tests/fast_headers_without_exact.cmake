@@ -6,7 +6,11 @@ set(fast_headers
   raykit/triangle/moller_trumbore.hpp
   raykit/triangle/watertight.hpp
   raykit/triangle/projected.hpp
-  raykit/plane/naive.hpp)
+  raykit/plane/naive.hpp
+  raykit/polygon/projected.hpp
+  raykit/polygon/triangulated.hpp
+  raykit/sphere/naive.hpp
+  raykit/sphere/stable.hpp)
 foreach(start IN LISTS fast_headers)
   set(pending "${start}")
   set(seen "")
