@@ -8,7 +8,7 @@
 //   triangulated  the same plane hit and t, ear clipping (a fan for convex input), closed
 //                 triangles: the boundary and every internal diagonal are inside; non-simple
 //                 input gets the crossings test (polygon/triangulated.hpp, also triangulate());
-//   exact         exact decisions, boundary included, t within 2 ulp (polygon/exact.hpp).
+//   exact         exact decisions, boundary included, t within 1 ulp (polygon/exact.hpp).
 // spawn_ray and spawn_ray_to leave a hit without re-hitting the polygon (polygon/spawn.hpp).
 // `projected` and `exact` share one even-odd traversal with a boundary policy (polygon/even_odd.hpp).
 // Zero-area polygons never hit: fewer than 3 vertices, a null pointer, a non-finite vertex, or

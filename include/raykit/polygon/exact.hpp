@@ -8,10 +8,12 @@
 //     in the closed polygon);
 //   N·d == 0, N·(v_0 - o) != 0: parallel, off the plane: a miss;
 //   N·d == 0, N·(v_0 - o) == 0 (the ray lies in the plane): the smallest t in [tmin, tmax] at
-//     which the ray meets the closed even-odd polygon in the exact dominant projection of N.
-// t: within 2 ulp of the correctly rounded exact t* or contact parameter; a bound when t* is
-// exactly that bound; tmin when the coplanar ray starts inside; a t whose rounding overflows T
-// is a miss. The CGAL oracle (lib/oracle) implements the same definition.
+//     which the ray meets the closed even-odd polygon in the exact dominant projection of N
+//     (the coplanar solver of raykit/coplanar.hpp, shared with the exact triangle).
+// t: within 1 ulp of the correctly rounded exact t* or contact parameter (exact/parameter.hpp);
+// a bound when t* is exactly that bound; tmin when the coplanar ray starts inside; an exact t
+// beyond T's range is returned as +-max. The CGAL oracle (lib/oracle) implements the same
+// definition.
 // Proof: docs/proofs/polygon-exact.md#definition
 #pragma once
 
@@ -21,6 +23,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "raykit/coplanar.hpp"
 #include "raykit/exact/double_double.hpp"
 #include "raykit/exact/fan_sum.hpp"
 #include "raykit/exact/predicates.hpp"
@@ -105,132 +108,6 @@ template <class T>
   return at_least(1, 2) ? 1 : 2;
 }
 
-// The ray lying in the polygon's plane, in the dominant projection (axis `dropped`) of the exact
-// Newell normal: the smallest t in [tmin, tmax] at which o2 + t d2 lies in the closed even-odd
-// polygon: tmin if that point is in it, else the first contact with an edge, compared exactly;
-// none if there is no contact up to tmax. t: tmin, or the contact's quotient from value_of and
-// divide_rounded, clamped. Proof: docs/proofs/polygon-exact.md#coplanar-rays
-template <class T>
-[[nodiscard]] std::optional<T> coplanar_first_contact(const Ray<T>& ray,
-                                                      const PolygonView<T>& polygon,
-                                                      std::size_t dropped) noexcept {
-  const DominantProjection projection{dropped};
-  const std::size_t m = polygon.count;
-  const auto vertex = [&](std::size_t i) { return projection(convert<double>(polygon.vertices[i])); };
-  const Vec2<double> o = projection(convert<double>(ray.origin));
-  const Vec2<double> d = projection(convert<double>(ray.dir));
-
-  double largest_coordinate = 0;
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec2<double> p = vertex(i);
-    largest_coordinate = std::max({largest_coordinate, std::abs(p.x), std::abs(p.y)});
-  }
-  // No point of the polygon's bounding box lies beyond `reach` along the line: bounds beyond it
-  // compare by their sign, without evaluating t d2.
-  const double reach = 2 * (largest_coordinate + std::max(std::abs(o.x), std::abs(o.y))) /
-                       std::max(std::abs(d.x), std::abs(d.y));
-  // An infinite bound is always beyond, also when reach itself overflowed to infinity (a vertex
-  // near DBL_MAX): the point at t = -inf is in no bounded polygon.
-  const auto beyond = [&](double t) { return std::isinf(t) || !(std::abs(t) <= reach); };
-
-  // The contact of the ray's line with line pq: numerator, denominator and comparisons.
-  const auto numerator = [](const auto& p, const auto& q, const auto& origin) {
-    return (p.x - origin.x) * (q.y - p.y) - (p.y - origin.y) * (q.x - p.x);
-  };
-  const auto denominator = [](const auto& p, const auto& q, const auto& direction) {
-    return direction.x * (q.y - p.y) - direction.y * (q.x - p.x);
-  };
-  const auto numerator_minus_t_denominator = [&](const auto& p, const auto& q, const auto& origin,
-                                                 const auto& direction, const auto& t) {
-    return numerator(p, q, origin) - t * denominator(p, q, direction);
-  };
-  struct Contact {
-    Vec2<double> p, q;
-    int denominator_sign;
-  };
-  // sign(t - contact) for a bound t.
-  const auto bound_versus = [&](double t, const Contact& contact) {
-    if (beyond(t)) return t > 0 ? 1 : -1;
-    return -contact.denominator_sign *
-           exact_arithmetic::sign_of(numerator_minus_t_denominator, contact.p, contact.q, o, d, t);
-  };
-
-  // Is the point at tmin in the closed polygon?
-  if (!beyond(ray.tmin)) {
-    const double t = ray.tmin;
-    const auto coordinate_minus_point = [](const auto& p, const auto& origin, const auto& direction,
-                                           const auto& parameter) {
-      return p - origin - parameter * direction;
-    };
-    const bool inside = even_odd_contains(
-        m,
-        [&](std::size_t i) {
-          return exact_arithmetic::sign_of(coordinate_minus_point, vertex(i).y, o.y, d.y, t);
-        },
-        [&](std::size_t i, std::size_t j) {
-          // orient2d(p_i, p_j, X) = cross(p_j - p_i, X - p_i), X = o2 + t d2.
-          const auto orientation = [](const auto& p, const auto& q, const auto& origin,
-                                      const auto& direction, const auto& parameter) {
-            return (q.x - p.x) * (origin.y - p.y) - (q.y - p.y) * (origin.x - p.x) +
-                   parameter * ((q.x - p.x) * direction.y - (q.y - p.y) * direction.x);
-          };
-          return exact_arithmetic::sign_of(orientation, vertex(i), vertex(j), o, d, t);
-        },
-        [&](std::size_t i) {
-          return exact_arithmetic::sign_of(coordinate_minus_point, vertex(i).x, o.x, d.x, t);
-        },
-        closed);
-    if (inside) return positive_zero(ray.tmin);
-  }
-
-  // The line's side of each vertex: sign(cross(d2, p - o2)).
-  const auto side = [&](std::size_t i) {
-    const auto cross_direction = [](const auto& p, const auto& origin, const auto& direction) {
-      return direction.x * (p.y - origin.y) - direction.y * (p.x - origin.x);
-    };
-    return exact_arithmetic::sign_of(cross_direction, vertex(i), o, d);
-  };
-  std::optional<Vec2<double>> off_line;  // a vertex off the ray's line (exists: N_k != 0)
-  for (std::size_t i = 0; i < m && !off_line; ++i) {
-    if (side(i) != 0) off_line = vertex(i);
-  }
-  if (!off_line) return std::nullopt;
-
-  std::optional<Contact> first;
-  const auto consider = [&](const Vec2<double>& p, const Vec2<double>& q) {
-    const Contact contact{p, q, exact_arithmetic::sign_of(denominator, p, q, d)};
-    if (bound_versus(ray.tmin, contact) >= 0) return;  // not after tmin
-    if (first) {
-      const auto earlier = [&](const auto& p1, const auto& q1, const auto& p2, const auto& q2,
-                               const auto& origin, const auto& direction) {
-        return numerator(p1, q1, origin) * denominator(p2, q2, direction) -
-               numerator(p2, q2, origin) * denominator(p1, q1, direction);
-      };
-      const int order = contact.denominator_sign * first->denominator_sign *
-                        exact_arithmetic::sign_of(earlier, contact.p, contact.q, first->p,
-                                                  first->q, o, d);
-      if (order >= 0) return;
-    }
-    first = contact;
-  };
-  int previous_side = side(m - 1);
-  Vec2<double> previous = vertex(m - 1);
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec2<double> current = vertex(i);
-    const int current_side = side(i);
-    if (current_side == 0) consider(current, *off_line);
-    if (previous_side * current_side < 0) consider(previous, current);
-    previous_side = current_side;
-    previous = current;
-  }
-  if (!first || bound_versus(ray.tmax, *first) < 0) return std::nullopt;
-  constexpr double tolerance = exact_arithmetic::value_tolerance<T>;
-  const T t = exact_arithmetic::rounded_quotient<T>(
-      exact_arithmetic::scaled_value_of(tolerance, numerator, first->p, first->q, o),
-      exact_arithmetic::scaled_value_of(tolerance, denominator, first->p, first->q, d));
-  return exact_arithmetic::returned_parameter(t, ray.tmin, ray.tmax);
-}
-
 }  // namespace detail
 
 // The definition at the top of this header, decided with exact signs only: N·d and
@@ -262,10 +139,20 @@ template <class T>
       component_signs[axis] = detail::fan_sum(polygon, component).sign();
     }
     if (component_signs == std::array<int, 3>{0, 0, 0}) return std::nullopt;  // zero area
-    const std::optional<T> t = detail::coplanar_first_contact(
-        ray, polygon, detail::exact_dominant_axis(polygon, component_signs));
-    if (!t) return std::nullopt;
-    return PolygonHit<T>{*t};
+    // The ray lies in the plane: the coplanar solver in the exact dominant projection.
+    const std::size_t dropped = detail::exact_dominant_axis(polygon, component_signs);
+    const auto vertex = [&polygon](std::size_t i) { return convert<double>(polygon.vertices[i]); };
+    const detail::CoplanarContact contact =
+        detail::coplanar_first_contact(vertex, polygon.count, o, d, ray.tmin, ray.tmax, dropped);
+    switch (contact.kind) {
+      case detail::CoplanarContact::Kind::miss:
+        return std::nullopt;
+      case detail::CoplanarContact::Kind::at_tmin:
+        return PolygonHit<T>{positive_zero(ray.tmin)};
+      case detail::CoplanarContact::Kind::on_line:
+        break;
+    }
+    return PolygonHit<T>{detail::coplanar_contact_parameter<T>(vertex, contact, o, d, ray.tmin, ray.tmax, dropped)};
   }
   if (!detail::line_passes_through(polygon, o, d)) return std::nullopt;
   const auto sign_at = [&](double t) {

@@ -142,8 +142,9 @@ class SphereBound {
 // of q and of t - (-b/A) at both bounds (detail::SphereBound), the discriminant's sign only when
 // both bounds lie outside the root interval (docs/proofs/sphere.md#exact-decision).
 // t: a bound that is itself a root is returned as it is; otherwise detail::rounded_sphere_root,
-// within 2 ulp of the correctly rounded exact root, clamped into [tmin, tmax] (which can only
-// bring it closer). A root whose rounding overflows T is a miss: hits have finite t.
+// within 2 ulp of the correctly rounded exact root, then exact_arithmetic::returned_parameter:
+// clamped into [tmin, tmax] (which can only bring it closer), +-max for a root beyond T's range
+// (DESIGN.md section 3: the hit stands, as CGAL decides it).
 // Asserted (tests/sphere/exact_test.cpp): t within 1.5 ulp of a long double reference on the
 // outside, inside and far families.
 // Invalid rays and spheres (radius <= 0, NaN or inf, non-finite centre) never hit. Range: every

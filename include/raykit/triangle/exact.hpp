@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "raykit/coplanar.hpp"
 #include "raykit/exact/parameter.hpp"
 #include "raykit/exact/predicates.hpp"
 #include "raykit/exact/sign.hpp"
@@ -98,68 +99,17 @@ struct TriangleEdges {
       : from{&in.b, &in.c, &in.a}, to{&in.c, &in.a, &in.b} {}
 };
 
-// A coplanar ray's overlap with the triangle, from coplanar_clip.
+// A coplanar ray's overlap with the triangle, from coplanar_overlap.
 struct CoplanarEntry {
   bool hit = false;
-  int edge = -1;            // the edge whose bound is the smallest t; -1: the smallest t is tmin
+  int edge = -1;            // the edge whose line holds the smallest t; -1: the smallest t is tmin
   std::size_t dropped = 0;  // the projection's dropped axis k
 };
 
-// Clips [tmin, tmax] against the three edges of a coplanar ray in the projection dropping axis
-// k (n[k] != 0, orientation = sign(n[k])): edge e constrains t by
-// orientation (alpha_e + t beta_e) >= 0 (polynomials::CoplanarAlpha, CoplanarBeta), a lower
-// bound -alpha_e/beta_e where the ray enters through e, an upper one where it leaves, all t or
-// none when it is parallel to e. The bounds are compared exactly (degree-4 signs); the smallest
-// t of the overlap is finite. Proof: docs/proofs/triangle-exact.md#coplanar-rays
-[[nodiscard]] inline CoplanarEntry coplanar_clip(const ExactInput& in, std::size_t k,
-                                                 int orientation) noexcept {
-  using exact_arithmetic::sign_of;
-  namespace polynomials = exact_arithmetic::polynomials;
-  const TriangleEdges edges(in);
-  std::array<int, 3> beta_sign{};
-  for (int e = 0; e < 3; ++e) {
-    const Vec3<double>& p = *edges.from[e];
-    const Vec3<double>& q = *edges.to[e];
-    beta_sign[e] = sign_of(polynomials::CoplanarBeta{k}, p, q, in.d);
-    if (beta_sign[e] == 0 && orientation * sign_of(polynomials::CoplanarAlpha{k}, p, q, in.o) < 0)
-      return {};  // parallel to the edge's line, on its outer side
-  }
-  const auto edge_versus_edge = [&](int e, int f) {  // sign(r_e - r_f)
-    return sign_of(polynomials::CoplanarBoundDifference{k}, *edges.from[e], *edges.to[e], *edges.from[f],
-                   *edges.to[f], in.o, in.d) *
-           beta_sign[e] * beta_sign[f];
-  };
-  const auto edge_versus_bound = [&](int e, double t) {  // sign(r_e - t), t finite
-    return -sign_of(polynomials::CoplanarEdgeAt{k}, *edges.from[e], *edges.to[e], in.o, in.d, t) * beta_sign[e];
-  };
-  // The largest lower bound (entry) and the smallest upper bound (exit); -1 stands for the
-  // ray's own bound. Ties keep tmin, so a ray starting on the entering edge returns t = tmin.
-  int entry = -1, exit = -1;
-  for (int e = 0; e < 3; ++e) {
-    const int side = orientation * beta_sign[e];
-    if (side > 0) {
-      if (entry == -1 ? in.tmin == -infinity<double> || edge_versus_bound(e, in.tmin) > 0
-                      : edge_versus_edge(e, entry) > 0)
-        entry = e;
-    } else if (side < 0) {
-      if (exit == -1 ? in.tmax == infinity<double> || edge_versus_bound(e, in.tmax) < 0
-                     : edge_versus_edge(e, exit) < 0)
-        exit = e;
-    }
-  }
-  bool hit;
-  if (entry == -1 && exit == -1) hit = true;  // [tmin, tmax] inside the overlap (tmin <= tmax)
-  else if (entry == -1)
-    hit = in.tmin == -infinity<double> || edge_versus_bound(exit, in.tmin) >= 0;
-  else if (exit == -1)
-    hit = in.tmax == infinity<double> || edge_versus_bound(entry, in.tmax) <= 0;
-  else
-    hit = edge_versus_edge(entry, exit) <= 0;
-  return {hit, entry, k};
-}
-
 // U = V = W = 0: a degenerate triangle (n = 0, decided exactly: a miss) or a coplanar ray, which
-// is clipped in the projection dropping the largest exactly nonzero component of n.
+// the coplanar solver (raykit/coplanar.hpp, shared with the exact polygon) decides in the
+// projection dropping the largest exactly nonzero component of n. Its first contact lies on
+// the line of two vertices, which for a triangle is always an edge.
 // Proof that nothing else gives U = V = W = 0: docs/proofs/triangle-exact.md#zero-edge-functions
 [[nodiscard]] inline CoplanarEntry coplanar_overlap(const ExactInput& in) noexcept {
   std::array<int, 3> normal_sign{};
@@ -172,7 +122,19 @@ struct CoplanarEntry {
     if (normal_sign[k] != 0 &&
         (dropped == 3 || std::abs(approximate[k]) > std::abs(approximate[dropped])))
       dropped = k;
-  return coplanar_clip(in, dropped, normal_sign[dropped]);
+  const std::array<const Vec3<double>*, 3> vertices{&in.a, &in.b, &in.c};
+  const CoplanarContact contact = coplanar_first_contact(
+      [&vertices](std::size_t i) { return *vertices[i]; }, 3, in.o, in.d, in.tmin, in.tmax, dropped);
+  switch (contact.kind) {
+    case CoplanarContact::Kind::miss:
+      return {};
+    case CoplanarContact::Kind::at_tmin:
+      return {true, -1, dropped};
+    case CoplanarContact::Kind::on_line:
+      break;
+  }
+  // Edge e is opposite vertex e (TriangleEdges): the edge of vertices i and j is 3 - i - j.
+  return {true, static_cast<int>(3 - contact.from - contact.to), dropped};
 }
 
 // The exact decision shared by classify and intersect(..., exact): mixed edge signs miss
