@@ -11,7 +11,8 @@
 // (and classify, entering) only, and "canonical" counts an exact hit whose t is +-max (the rule
 // for a t beyond T's range) as the miss it used to be; "max" counts those hits.
 //
-//   raykit-hash [--cases N] [--seed S] [--oracle N] [--dump FILE]
+//   raykit-hash [--cases N] [--seed S] [--oracle N] [--no-triangle-oracle] [--dump FILE]
+//               [--show-disagreements]
 //
 // --oracle N compares the t of the exact methods' hits with the CGAL oracle's correctly rounded
 // t on the first N cases of every family and prints how many ulps they are off; --dump writes
@@ -51,8 +52,12 @@ struct Hash {
     value *= 0xbf58476d1ce4e5b9ULL;
     value ^= value >> 31;
   }
+  // Every NaN counts as one value: which NaN payload and sign an operation on NaN inputs
+  // returns depends on the order the compiler gives its operands (x86 returns the first
+  // operand's NaN), not on the algorithm.
   template <class T>
   void add_bits(T x) {
+    if (std::isnan(x)) x = std::numeric_limits<T>::quiet_NaN();
     if constexpr (sizeof(T) == 4) {
       std::uint32_t bits;
       std::memcpy(&bits, &x, 4);
@@ -83,6 +88,7 @@ struct Row {
 std::map<std::string, Row> rows;
 std::FILE* dump = nullptr;
 bool show_disagreements = false;
+bool oracle_for_triangles = true;
 std::uint64_t input_cases = 0;
 
 template <class T>
@@ -180,7 +186,7 @@ void run_triangle(const std::string& family, const TriangleCase<T>& c, std::size
   const std::string prefix = std::string("triangle/") + precision_name<T>() + "/";
   const Cull cull = cull_of(index);
   std::optional<std::pair<bool, T>> answer;
-  if (oracle_here && cull == Cull::none) {
+  if (oracle_here && oracle_for_triangles && cull == Cull::none) {
     const auto o = oracle::intersect(c.ray, c.tri);
     answer = std::make_pair(o.hit, o.t);
   }
@@ -430,8 +436,9 @@ int main(int argc, char** argv) {
     else if (arg == "--oracle") oracle_cases = std::stoull(value());
     else if (arg == "--dump") dump_path = value();
     else if (arg == "--show-disagreements") show_disagreements = true;
+    else if (arg == "--no-triangle-oracle") oracle_for_triangles = false;
     else {
-      std::fprintf(stderr, "usage: raykit-hash [--cases N] [--seed S] [--oracle N] [--dump FILE]\n");
+      std::fprintf(stderr, "usage: raykit-hash [--cases N] [--seed S] [--oracle N] [--no-triangle-oracle] [--dump FILE] [--show-disagreements]\n");
       return 2;
     }
   }

@@ -18,6 +18,7 @@
 #include <limits>
 
 #include "raykit/exact/predicates.hpp"
+#include "raykit/offset.hpp"
 #include "raykit/ray.hpp"
 #include "raykit/rounding.hpp"
 #include "raykit/triangle/types.hpp"
@@ -54,8 +55,7 @@ template <class T>
     const int direction = side * exact_arithmetic::normal_component_sign(a, b, c, axis);
     if (direction == 0) continue;
     const T error = relative * magnitude[axis] + underflow;
-    const T moved = origin[axis] + (direction > 0 ? error : -error);
-    origin[axis] = std::nextafter(moved, direction > 0 ? infinity<T> : -infinity<T>);
+    origin[axis] = moved_past(origin[axis], direction > 0 ? error : -error);
   }
   return {origin[0], origin[1], origin[2]};
 }
