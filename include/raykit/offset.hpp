@@ -9,7 +9,7 @@
 namespace raykit::detail {
 
 // fl(x + offset), then one step further in the offset's direction (nextafter): strictly beyond
-// the exact x + offset (docs/proofs/spawn-ray-plane-polygon.md#moved-past). A zero offset
+// the exact x + offset (docs/proofs/spawn-ray.md#moved-past). A zero offset
 // gives fl(x + offset) itself.
 template <class T>
 [[nodiscard]] T moved_past(T x, T offset) noexcept {

@@ -6,7 +6,7 @@
 // more than a proven bound on its distance, to the side the new ray goes, then one ulp further.
 // The bound is the plane value n·p + D as T evaluates it plus that evaluation's own rounding
 // error (pbrt's error-bound style), so the t of any method (naive or exact) will do. The side is
-// decided exactly. Proof: docs/proofs/spawn-ray-plane-polygon.md#plane.
+// decided exactly. Proof: docs/proofs/spawn-ray.md#plane.
 #pragma once
 
 #include <algorithm>
@@ -30,7 +30,7 @@ namespace detail {
 //   side (n·q + D) > gamma_4 (|n|·|q| + |D|) + 2 denorm,
 // the rounding error bound of n·q + D evaluated in T: q is then strictly on `side` of the exact
 // plane, and fl(n·q + D), the value naive computes, has the sign `side` too. Computed from the
-// value at `point` and its own error bound (docs/proofs/spawn-ray-plane-polygon.md#plane-offset).
+// value at `point` and its own error bound (docs/proofs/spawn-ray.md#plane-offset).
 // Finite inputs and results assumed (an overflow gives inf).
 template <class T>
 [[nodiscard]] T plane_offset(const Plane<T>& plane, const Vec3<T>& point, std::size_t axis,

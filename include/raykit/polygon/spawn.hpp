@@ -10,7 +10,7 @@
 //   the fast methods' rounded plane polygon_plane(polygon): plane_offset, so the plane value
 //     projected and triangulated compute at the origin has that side's sign too (whenever the
 //     rounded normal's component along the axis has N's sign).
-// Proof: docs/proofs/spawn-ray-plane-polygon.md#polygon.
+// Proof: docs/proofs/spawn-ray.md#polygon.
 #pragma once
 
 #include <algorithm>
