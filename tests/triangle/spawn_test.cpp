@@ -31,6 +31,9 @@ T ulp_of(T x) {
 template <class T>
 T check_spawn(const Triangle<T>& tri, const TriangleHit<T>& hit, const Vec3<T>& dir) {
   const Ray<T> ray = raykit::spawn_ray(tri, hit, dir);
+  // The primitive-generic form (the ray it came from is not needed) gives the same ray.
+  const Ray<T> generic = raykit::spawn_ray(tri, Ray<T>{{0, 0, 0}, {1, 0, 0}}, hit, dir);
+  CHECK((generic.origin == ray.origin && generic.dir == ray.dir && generic.tmax == ray.tmax));
   const int side = facing(tri, dir);
   const int origin_side = orient(tri, ray.origin);
   CHECK(origin_side != 0);

@@ -46,15 +46,11 @@ class FanSum {
   }
 
   // S to relative error <= tolerance (a zero S is exact), at any magnitude: the Filtered sum
-  // when its bound meets the tolerance (the acceptance rule of scaled_value_of), else the exact
+  // when its bound meets the tolerance (meets_tolerance, sign.hpp: the one acceptance rule), else the exact
   // sum rounded (relative 2^-95).
   [[nodiscard]] ScaledDoubleDouble value(double tolerance) noexcept {
     const Filtered& sum = filtered();
-    const double threshold = 0.25 * tolerance * std::abs(sum.value());
-    if (std::isfinite(sum.value()) && std::isfinite(sum.error()) &&
-        (sum.error() == 0 || (threshold >= 0x1p-1022 && sum.error() <= threshold))) {
-      return {{sum.value(), 0}, 0};
-    }
+    if (meets_tolerance(sum.value(), sum.error(), tolerance)) return {{sum.value(), 0}, 0};
     run_exact();
     return unbounded_ ? unbounded_->to_scaled_double_double() : accumulator_.to_scaled_double_double();
   }

@@ -34,13 +34,7 @@
 // plane_parameters_compare, degree 6: its filters are the same, and its exact stage sizes its
 // buffers at run time and checks the same inexactness flags, so it too is exact everywhere.
 //
-// Cost (2-core Xeon, g++ -O2, random rays against small triangles): ray_triangle_edge_signs
-// about 27 ns (raykit::intersect with moller_trumbore: about 40 ns), no sign undecided by its
-// semi-static filter in 3e6; rays aimed within rounding of an edge about 185 ns (that edge's
-// sign goes to sign_of's double-double stage), aimed exactly at a vertex about 350 ns (exact
-// zeros need the expansion stage unless the double-double stage certifies them). One sign_of
-// decided by Filtered costs about 25 ns, by FilteredDoubleDouble about 150 ns, by the
-// expansion stage about 450 ns (the triple product).
+// Cost of each stage: docs/performance.md#cost-of-the-predicate-stages.
 #pragma once
 
 #include <algorithm>

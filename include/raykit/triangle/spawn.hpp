@@ -74,6 +74,14 @@ template <class T>
   return Ray<T>{detail::offset_hit_point(tri, hit, side != 0 ? side : 1), direction};
 }
 
+// The form every primitive has, spawn_ray(primitive, ray, hit, direction) (DESIGN.md section 2):
+// the triangle's hit point comes from the barycentrics alone, so `ray` is not needed.
+template <class T>
+[[nodiscard]] Ray<T> spawn_ray(const Triangle<T>& tri, const Ray<T>&, const TriangleHit<T>& hit,
+                               const Vec3<T>& direction) noexcept {
+  return spawn_ray(tri, hit, direction);
+}
+
 // A ray from the hit point toward `target` (as pbrt's SpawnRayTo): the origin is offset to the
 // target's side of the plane (orient3d, exact), dir = target - origin and
 // tmax = 1 - shadow_epsilon, so the ray stops short of the target. It cannot re-hit the triangle
