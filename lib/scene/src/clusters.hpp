@@ -16,7 +16,7 @@
 
 namespace raykit::scene_detail {
 
-// Triangles per cluster: 1 is the fastest of 1 to 16 on every kernel (docs/performance.md#cluster-size).
+// Triangles per cluster: 1, the fastest of 1, 2, 4, 8 and 16 (docs/performance.md#cluster-size).
 inline constexpr std::size_t triangles_per_cluster = 1;
 
 [[nodiscard]] constexpr std::size_t cluster_count(std::size_t triangles) noexcept {

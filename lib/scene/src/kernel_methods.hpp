@@ -35,8 +35,8 @@ template <class T>
 
 // Whether triangle_hit would return a hit, for queries that need no t (occluded): the same
 // answer, but with exact the decision alone (classify, which intersect(..., exact) decides
-// with), skipping the accurate t and barycentrics that cost most of an exact test (callgrind:
-// 58% of a double query, 29% of a float one). exact_half_open has no decision-only form.
+// with), skipping the accurate t and barycentrics that cost most of an exact test
+// (docs/performance.md). exact_half_open has no decision-only form.
 template <class T>
 [[nodiscard]] bool triangle_hits(Kernel kernel, const Ray<T>& ray, const Triangle<T>& triangle) noexcept {
   if (kernel == Kernel::exact) return classify(ray, triangle) != TriangleRelation::miss;

@@ -50,8 +50,8 @@ namespace {
 // the near window of t (16 ulp, closest_hit.hpp). It either has its point o + t' d within pad / 2
 // of its primitive (then s(t') <= s(t + window) suffices, embree_space.hpp) or, for the exact
 // methods, has its exact parameter within 2.5 ulp of t': 2^-17 (float) and 2^-46 (double)
-// relative are at least 32 ulp, more than the window, those 2.5 ulp and the 8 ulp of margin the
-// bound had before the window; 4 of T's smallest subnormals cover the ulp of a t near zero.
+// relative are at least 32 ulp, more than the window, those 2.5 ulp and 8 ulp of margin; 4 of
+// T's smallest subnormals cover the ulp of a t near zero.
 template <class T>
 [[nodiscard]] double search_bound(T t) noexcept {
   constexpr double slack = std::is_same_v<T, float> ? 0x1p-17 : 0x1p-46;
