@@ -14,6 +14,4 @@
 #include "raykit/sphere.hpp"
 #include "raykit/triangle.hpp"
 #include "raykit/polygon.hpp"
-#include "raykit/plane/spawn.hpp"
-#include "raykit/polygon/spawn.hpp"
 #include "raykit/triangle_mesh.hpp"
