@@ -63,8 +63,11 @@ void check(const families::TriangleCase<T>& c, const std::string& inputs) {
 template <class T>
 void check(const families::SphereCase<T>& c, const std::string& inputs) {
   const oracle::SphereAnswer<T> o = oracle::intersect(c.ray, c.sphere);
-  if (o.hit && !std::isfinite(o.t)) return;
   const auto exact = raykit::intersect(c.ray, c.sphere, raykit::exact);
+  if (o.hit && !std::isfinite(o.t)) {
+    require_hit_at_max("sphere exact: a root beyond T's range is a hit at +-max", exact, o.t, inputs);
+    return;
+  }
   require(exact.has_value() == o.hit, "sphere exact agrees with the oracle", inputs);
   if (exact) require_close("sphere exact t within 2 ulp", exact->t, o.t, inputs);
 }
@@ -86,8 +89,11 @@ void check(const families::PolygonCase<T>& c, const std::string& inputs) {
   const PolygonView<T> polygon{c.vertices.data(), c.vertices.size()};
   const oracle::PolygonAnswer<T> o = oracle::intersect(c.ray, polygon);
   if (!o.zero_area && !o.planar) return;  // not exactly coplanar: the oracle's own definition
-  if (o.hit && !std::isfinite(o.t)) return;
   const auto exact = raykit::intersect(c.ray, polygon, raykit::exact);
+  if (o.hit && !std::isfinite(o.t)) {
+    require_hit_at_max("polygon exact: a t beyond T's range is a hit at +-max", exact, o.t, inputs);
+    return;
+  }
   require(exact.has_value() == o.hit, "polygon exact agrees with the oracle", inputs);
   if (exact && !o.coplanar) require_close("polygon exact t within 2 ulp", exact->t, o.t, inputs);
 }

@@ -208,7 +208,7 @@ void check_sphere(Tally& tally, const std::string& where, const SphereCase<T>& c
            (o.tangent ? ", tangent" : "") + (o.t_at_bound ? ", at a bound" : "");
   };
   if (o.hit && !std::isfinite(o.t)) {
-    tally.note(where + ": exact root beyond T's range, not compared");
+    check_hit_at_max(tally, "sphere exact", raykit::intersect(c.ray, c.sphere, raykit::exact), o.t, describe());
     return;
   }
   {
@@ -280,7 +280,7 @@ void check_polygon(Tally& tally, const std::string& where, const PolygonCase<T>&
     return;
   }
   if (o.hit && !std::isfinite(o.t)) {
-    tally.note(where + ": exact t beyond T's range, not compared");
+    check_hit_at_max(tally, "polygon exact", raykit::intersect(c.ray, polygon, raykit::exact), o.t, describe());
     return;
   }
   {

@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "raykit/oracle.hpp"
 #include "raykit/sphere/exact.hpp"
 #include "raykit/sphere/stable.hpp"
 #include "sphere/support.hpp"
@@ -91,12 +92,22 @@ TEMPLATE_TEST_CASE("sphere exact: invalid spheres and rays never hit", "[special
                             Ray<T>{{0, 0, 0}, {0, 0, 1}, nan<T>()}}) {
     CHECK_FALSE(raykit::intersect(bad, unit_sphere_at_z5<T>(), raykit::exact));
   }
-  // A root beyond T's range is not a hit (hits have finite t): the unit sphere 5 away seen
-  // along a direction of length 2^-130 has t = 4 * 2^130 > FLT_MAX. (In double no root of
-  // inputs within the exact range, 2^-216 .. 2^250, exceeds the double range.)
+  // A root beyond T's range is a hit at t = max (DESIGN.md section 3: the decision is CGAL's):
+  // the unit sphere 5 away seen along a direction of length 2^-130 has t = 4 * 2^130 > FLT_MAX;
+  // a finite tmax short of the root misses. (In double no root of inputs within the exact
+  // range, 2^-216 .. 2^250, exceeds the double range.)
   if (std::is_same_v<T, float>) {
-    CHECK_FALSE(raykit::intersect(Ray<T>{{0, 0, 0}, {0, 0, std::ldexp(T(1), -130)}},
+    const Ray<T> slow{{0, 0, 0}, {0, 0, std::ldexp(T(1), -130)}};
+    const auto far_hit = raykit::intersect(slow, unit_sphere_at_z5<T>(), raykit::exact);
+    REQUIRE(far_hit);
+    CHECK(far_hit->t == std::numeric_limits<T>::max());
+    CHECK(far_hit->entering);
+    const raykit::oracle::SphereAnswer<T> truth = raykit::oracle::intersect(slow, unit_sphere_at_z5<T>());
+    CHECK(truth.hit);
+    CHECK(std::isinf(truth.t));
+    CHECK_FALSE(raykit::intersect(Ray<T>{slow.origin, slow.dir, 0, std::numeric_limits<T>::max()},
                                   unit_sphere_at_z5<T>(), raykit::exact));
+    CHECK_FALSE(raykit::intersect(slow, unit_sphere_at_z5<T>(), raykit::stable));
     CHECK(raykit::intersect(Ray<T>{{0, 0, 0}, {0, 0, std::ldexp(T(1), -120)}},
                             unit_sphere_at_z5<T>(), raykit::exact)
               ->t == std::ldexp(T(1), 122));
