@@ -50,6 +50,16 @@ template <class T, class Polynomial, class... Extra>
                                                            polynomial, extra...);
 }
 
+// Component `axis` of the exact Newell normal N = sum (v_i - v_0) x (v_{i+1} - v_0), as a fan
+// sum (its exact sign, or its value to a given relative tolerance).
+template <class T>
+[[nodiscard]] auto newell_component_sum(const PolygonView<T>& polygon, std::size_t axis) noexcept {
+  const auto component = [axis](const auto& v0, const auto& vi, const auto& vj) {
+    return exact_arithmetic::polynomials::TriangleNormal{}(v0, vi, vj)[axis];
+  };
+  return fan_sum(polygon, component);  // the polynomial is held by value
+}
+
 // The coordinate of v - o across the direction, (d x (v - o))[axis] = d_{axis+1} (v - o)_{axis+2}
 // - d_{axis+2} (v - o)_{axis+1}: with axis running over the two axes other than one where d is
 // nonzero, the two coordinates of the projection along d (the plane of the ray's line seen
@@ -132,12 +142,8 @@ template <class T>
   if (denominator_sign == 0) {
     if (numerator.sign() != 0) return std::nullopt;  // parallel, off the plane
     std::array<int, 3> component_signs{};
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-      const auto component = [axis](const auto& v0, const auto& vi, const auto& vj) {
-        return polynomials::TriangleNormal{}(v0, vi, vj)[axis];
-      };
-      component_signs[axis] = detail::fan_sum(polygon, component).sign();
-    }
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      component_signs[axis] = detail::newell_component_sum(polygon, axis).sign();
     if (component_signs == std::array<int, 3>{0, 0, 0}) return std::nullopt;  // zero area
     // The ray lies in the plane: the coplanar solver in the exact dominant projection.
     const std::size_t dropped = detail::exact_dominant_axis(polygon, component_signs);

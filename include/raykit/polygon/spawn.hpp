@@ -49,10 +49,7 @@ template <class T>
 template <class T>
 [[nodiscard]] exact_arithmetic::ScaledDoubleDouble newell_component(const PolygonView<T>& polygon,
                                                                     std::size_t axis) noexcept {
-  const auto component = [axis](const auto& v0, const auto& vi, const auto& vj) {
-    return exact_arithmetic::polynomials::TriangleNormal{}(v0, vi, vj)[axis];
-  };
-  return detail::fan_sum(polygon, component).value(exact_arithmetic::value_tolerance<T>);
+  return detail::newell_component_sum(polygon, axis).value(exact_arithmetic::value_tolerance<T>);
 }
 
 // |x|, x a scaled double-double.
