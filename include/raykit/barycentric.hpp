@@ -62,30 +62,16 @@ inline constexpr bool nothrow_interpolable_v =
 
 // Barycentric coordinates {alpha, beta, gamma} of p with respect to the triangle a, b, c, so
 // that p = alpha a + beta b + gamma c when p lies in the triangle's plane: the seed's area
-// ratios alpha = Area(p,b,c)/Area(a,b,c), beta = Area(a,p,c)/Area, gamma = Area(a,b,p)/Area,
-// with every area computed by the seed's short 2-D formula in the dominant projection of the
-// normal (b - a) x (c - a) (projection.hpp). A point off the plane gets the coordinates of its
-// projection along the dropped axis. Signed: a point outside the triangle has a negative
-// coordinate (the seed's point-in-triangle test is "all three >= 0", closed).
-//
-// Degenerate triangle: when the computed normal is the zero vector (coincident or collinear
-// vertices, or an area that underflows) there is no answer and all three are NaN; every
-// comparison with NaN is false, so a test "all >= 0" rejects it without a special case.
-//
-// Each coordinate is computed independently, so alpha + beta + gamma == 1 only up to the
-// coordinates' own rounding errors (below).
-//
-// Error (u = epsilon/2; standard model, no FMA): every orient2d N is computed with
-// |N^ - N| <= gamma_4 M where M = |P1| + |P2| is the sum of the magnitudes of its two products
-// (gamma_4 = 4u/(1-4u)), so, with D the projected area and M_D its product magnitudes,
-//     |alpha^ - alpha| <= 4u (M_alpha + |alpha| M_D) / |D| + u |alpha|   (to first order),
-// and likewise for beta and gamma. The projected |D| is at least |n|/sqrt(3), so for a
-// well-shaped triangle and p inside it the error is a small multiple of u; barycentric_test
-// checks this bound case by case. Measured on its random family (triangles in [-1,1]^3 with
-// |n| >= 0.1 (longest edge)^2, p inside with coordinates in [0.05, 0.95]) against a long double
-// reference (float / double): absolute error median 3.6e-8 / 6.8e-17, worst 6.6e-7 / 9.8e-16
-// on the test's 2e4 cases, 8.0e-7 / 1.6e-15 over 1.2e6 (six seeds); |sum - 1| worst 9.1e-7 /
-// 1.6e-15. Asserted: 1.2e-6 / 2.5e-15, and |sum - 1| <= 1.4e-6 / 2.4e-15.
+// ratios Area(p,b,c)/Area, Area(a,p,c)/Area, Area(a,b,p)/Area, each area by the short 2-D formula
+// in the dominant projection of the normal (b - a) x (c - a) (projection.hpp); a point off the
+// plane gets the coordinates of its projection. Signed: outside the triangle a coordinate is
+// negative ("all three >= 0" is the closed test). A zero computed normal (coincident or
+// collinear vertices, an underflowing area) gives three NaN, which "all >= 0" rejects.
+// Each coordinate is computed independently: their sum is 1 only up to rounding.
+// Error (no FMA): |alpha^ - alpha| <= 4u (M_alpha + |alpha| M_D) / |D| + u |alpha| to first
+// order (M: an orient2d's product magnitudes, D the projected area). Asserted
+// (tests/barycentric_test.cpp, well-shaped triangles, p inside): 1.2e-6 / 2.5e-15 (float /
+// double), |sum - 1| <= 1.4e-6 / 2.4e-15. Proof: docs/proofs/exact-arithmetic.md#barycentric-error
 template <class T>
 [[nodiscard]] constexpr std::array<T, 3> barycentric(const Vec3<T>& p, const Vec3<T>& a,
                                                      const Vec3<T>& b,

@@ -11,17 +11,6 @@
 //   compare_hit_parameters, compare_exact_hits              exact hit order (triangle/order.hpp)
 //   interpolate(hit, v0, v1, v2)                            shading attributes at a hit
 //
-// Semantics (DESIGN.md section 3): the closed triangle (edges and vertices hit), the closed range
-// tmin <= t <= tmax, invalid rays never hit. The fast methods miss coplanar rays (det == 0) and
-// reject a triangle whose floating-point normal, from the vertices in lexicographic order, is
-// zero (detail::is_hittable: the vertex set decides, never the winding); the exact methods
-// decide zero area exactly. Barycentrics come back in the caller's vertex order:
-// point = b0 a + b1 b + b2 c. Without culling the vertex order never decides a hit for
-// watertight (short of a t within rounding of a bound), and the reversal (a, c, b) is
-// bit-identical for watertight and projected; moller_trumbore can change its answer for rays
-// within rounding of an edge. Each method states its error bound as asserted on the tests'
-// well-conditioned family. Every bound assumes -ffp-contract=off (CMakeLists.txt).
-//
 // Include a method's header alone to get that method only: the fast ones
 // (moller_trumbore, watertight, projected) do not pull in the exact arithmetic.
 #pragma once
@@ -42,6 +31,16 @@
 namespace raykit {
 
 // The default method is watertight.
+// Semantics of every method (DESIGN.md section 3): the closed triangle (edges and vertices hit),
+// the closed range tmin <= t <= tmax, invalid rays never hit. The fast methods miss coplanar
+// rays (det == 0) and reject a triangle whose floating-point normal, from the vertices in
+// lexicographic order, is zero (detail::is_hittable: the vertex set decides, never the
+// winding); the exact methods decide zero area exactly. Barycentrics come back in the caller's
+// vertex order: point = b0 a + b1 b + b2 c. Unculled, the vertex order never decides a hit for
+// watertight (short of a t within rounding of a bound), and the reversal (a, c, b) is
+// bit-identical for watertight and projected; moller_trumbore can change its answer for rays
+// within rounding of an edge. Each method's header states its error bound as asserted on the
+// tests' well-conditioned family; every bound assumes -ffp-contract=off (CMakeLists.txt).
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri,
                                                       Cull cull = Cull::none) noexcept {

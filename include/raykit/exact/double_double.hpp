@@ -56,26 +56,9 @@ inline float round_to_float(double hi, double lo) noexcept {
 namespace detail {
 
 // The quotient of normalised double-doubles (|lo| <= ulp(hi) / 2) whose high parts both lie in
-// [2^-400, 2^400] (so that no step below underflows or overflows), as a double-double
+// [2^-400, 2^400] (so that no step underflows or overflows), as a double-double
 // q1 + q2 with |q1 + q2 - Q| < 2^-101 |Q|, Q = (n.hi + n.lo) / (d.hi + d.lo).
-// Proof. u = 2^-53, U = ulp(n.hi) <= 2u |n.hi|.
-//   q1 = fl(n.hi / d.hi) = (n.hi / d.hi)(1 + e1), |e1| <= u. Since n = n.hi (1 + a) and
-//   d = d.hi (1 + b) with |a|, |b| <= u: |Q - q1| <= 3u (1 + 2u) |Q|.
-//   p = two_product(q1, d.hi), exact (|p.hi| >= 2^-801). p.hi = fl(n.hi (1 + e1)) is within a
-//   factor (1 +- 2u) of n.hi, so t1 = n.hi - p.hi is exact (Sterbenz), |t1| <= 2U (1 + u).
-//   The exact remainder r = n - q1 d = t1 - p.lo + n.lo - q1 d.lo has four terms with
-//   |p.lo| <= ulp(p.hi) / 2 <= U, |n.lo| <= U / 2, |q1 d.lo| <= u |q1 d.hi| (1 + u) <= U (1 + 2u).
-//   Computed r~ = fl(fl(fl(t1 - p.lo) + n.lo) - fl(q1 d.lo)): four roundings of quantities of
-//   magnitude at most 3U (1 + 2u), 3.5U (1 + 3u), U (1 + 3u), 4.5U (1 + 4u), each at most u of
-//   its result, so |r~ - r| <= 12.1 u U <= 24.2 u^2 |n.hi| (underflow of q1 d.lo adds at most
-//   2^-1075, far below u^2 |n.hi| >= 2^-506).
-//   q2 = fl(r~ / d.hi). Q = q1 + r / d, and
-//     |r~ / d.hi - r / d| <= |r~ - r| / |d.hi| + |r / d| |d - d.hi| / |d.hi|
-//                        <= 24.2 u^2 |n.hi / d.hi| + 3u (1 + 2u) |Q| u (1 + u)
-//                        <= (24.2 (1 + 2u) + 3.1) u^2 |Q| < 27.4 u^2 |Q|,
-//   and the rounding of q2 adds at most u |q2| <= u (3u + 27.4 u^2)(1 + 3u) |Q| < 3.1 u^2 |Q|.
-//   So |q1 + q2 - Q| < 30.5 u^2 |Q| < 2^-101 |Q| (2^-101 = 32 u^2). two_sum(q1, q2) represents
-//   q1 + q2 exactly and normalised.
+// Proof: docs/proofs/exact-arithmetic.md#double-double-division
 [[nodiscard]] inline DoubleDouble divide_in_range(const DoubleDouble& n, const DoubleDouble& d) noexcept {
   const double q1 = n.hi / d.hi;
   const DoubleDouble p = two_product(q1, d.hi);

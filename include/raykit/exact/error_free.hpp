@@ -1,27 +1,13 @@
 // raykit — error-free transformations: a sum or product of two doubles, exactly, as two doubles.
 //
-// The building blocks of the expansion arithmetic (expansion.hpp) and of the double-double
-// arithmetic (double_double.hpp). Each returns the rounded result hi = fl(a op b) and the exact
-// rounding error lo = (a op b) - hi, so that hi + lo == a op b as real numbers. References:
-//   Knuth, TAOCP vol. 2, section 4.2.2 (two_sum, theorem B);
-//   Dekker, "A floating-point technique for extending the available precision", Numer. Math.
-//   18, 1971 (fast_two_sum, and the product splitting that fma makes unnecessary);
-//   Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
-//   Predicates", Discrete Comput. Geom. 18, 1997, section 2 (the same, with proofs in the
-//   form the expansion algorithms need: nonoverlapping and nonadjacent outputs).
-//
-// Assumptions (the whole of include/raykit/exact/ makes them): IEEE 754 binary64 arithmetic,
-// round to nearest with ties to even, no extended-precision intermediates (FLT_EVAL_METHOD 0,
-// i.e. SSE2 on x86-64, not x87), no -ffast-math (which would let the compiler "simplify"
-// (s - a) - b to 0), and no contraction of a*b + c into fma (raykit's CMake target passes
-// -ffp-contract=off; the explicit std::fma below is the only fused operation).
-// Exactness conditions: two_sum, fast_two_sum and two_diff are exact whenever the rounded result
-// does not overflow (gradual underflow makes every sum of doubles whose result is subnormal
-// exact, so underflow never hurts them). two_product is exact when a*b does not overflow and
-// the error a*b - fl(a*b) is representable, which holds whenever a and b are integer multiples
-// of 2^i and 2^j with i + j >= -1074 (the error is then a multiple of 2^(i+j) of at most 53
-// significant bits). Every double of magnitude >= 2^-485 is a multiple of 2^-537, so products
-// of such doubles are always exact; expansion.hpp states what this means for polynomials.
+// Each returns the rounded result hi = fl(a op b) and the exact rounding error lo = (a op b) - hi
+// (Knuth, TAOCP vol. 2, 4.2.2; Dekker, Numer. Math. 18, 1971; Shewchuk 1997 section 2). Exact:
+// two_sum, fast_two_sum and two_diff whenever the result does not overflow; two_product when
+// a*b does not overflow and a, b are multiples of 2^i, 2^j with i + j >= -1074 (true for all
+// doubles of magnitude >= 2^-485). Assumes (all of exact/): IEEE 754 binary64, round to nearest
+// even, no extended-precision intermediates (FLT_EVAL_METHOD 0), no -ffast-math, and
+// -ffp-contract=off (the explicit std::fma is the only fused operation).
+// Proof: docs/proofs/exact-arithmetic.md#error-free-transforms
 #pragma once
 
 #include <cfloat>

@@ -1,53 +1,17 @@
 // raykit — exact arithmetic on expansions (Shewchuk 1997): sums and products of doubles, exact.
 //
-// An expansion is a sum x = e_0 + e_1 + ... + e_{k-1} of doubles that are nonoverlapping (the
-// lowest set bit of |e_{i+1}| is above the highest set bit of |e_i|) and in increasing magnitude,
-// with zero components removed. Its sign is the sign of its largest component (the lower ones
-// sum to less than one unit of that component's lowest bit). Sums and products of expansions
-// are computed exactly with the error-free transforms of error_free.hpp, following
-//   Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
-//   Predicates", Discrete Comput. Geom. 18(3), 1997:
-//   sum: FAST-EXPANSION-SUM with zero elimination (theorem 13: strongly nonoverlapping inputs
-//        give a strongly nonoverlapping output under round-to-even),
-//   product by a double: SCALE-EXPANSION with zero elimination (theorem 19: nonadjacent input
-//        gives nonadjacent output under round-to-even; nonadjacent implies strongly
-//        nonoverlapping),
-//   product of expansions: the sum of the products of one by each component of the other
-//        (section 2.8),
-//   COMPRESS (section 2.8, theorem 23: the result is nonoverlapping and its largest component
-//        approximates the value with an error smaller than one ulp of that component).
-// A single double, and the output of two_sum / two_product, are nonadjacent, so every
-// expansion built by these operations from doubles satisfies the theorems' preconditions.
-//
-// Capacity. Expansion<N> holds at most N components (fixed storage, no allocation). The result
-// types grow with the operations, so capacity can never be exceeded:
-//   Expansion<M> + Expansion<N> -> Expansion<M + N>,  Expansion<M> * Expansion<N> ->
-//   Expansion<2 M N>; a double counts as Expansion<1>.
-// Polynomials are written once over generic Vec3 (vec.hpp) and evaluated over Expansion<1>
-// inputs; e.g. the triple product d . ((p - o) x (q - o)) comes out as an Expansion<96>.
-//
-// Exact range (Shewchuk's assumptions: no overflow, no underflow in products). Sums never lose
-// anything to underflow (a sum of doubles with a subnormal result is exact); only an overflow,
-// or a product whose exact rounding error has bits below 2^-1074, can make a result inexact.
-// A double with |x| >= 2^-L is an integer multiple of 2^-(L + 52), so every component of a
-// degree-k subexpression of such inputs is a multiple of 2^-k(L + 52). Hence a polynomial of
-// degree m is evaluated exactly when every input x satisfies
-//     x == 0  or  2^-L <= |x|,  with  m (L + 52) <= 1074,
-// and the polynomial with every coefficient and input replaced by its absolute value stays
-// below 2^1020 (partial sums in the algorithms are bounded by twice the absolute values of
-// the expansions involved). For raykit's predicates (degree <= 4, absolute value at most
-// 75 max|x|^4, see predicates.hpp) that is: every nonzero input in 2^-216 <= |x| <= 2^250
-// (about 1.9e-65 .. 1.8e75). The oracle's 1e-20 .. 1e20 is well inside, and so is every finite
-// float widened to double (floats are multiples of 2^-149, 4 * 149 <= 1074, and |x| < 2^128).
-// Outside it nothing is silent: every two_product whose result is below 2^-968 in magnitude
-// (the only ones whose error can have bits below 2^-1074: for |a b| >= 2^-969, lsb(a) lsb(b) >=
-// 2^-1073) or non-finite marks the result, and so does any non-finite component; is_exact()
-// reports it. sign.hpp then re-runs the same algorithms with the component type
-// UnboundedDouble (unbounded_double.hpp), which is exact for every finite double input.
-//
-// Component types. Expansion<N, Component>: Component = double (the default, fast) or
-// UnboundedDouble; the algorithms below are written once for both, over the overloaded
-// two_sum, fast_two_sum, two_product of error_free.hpp and unbounded_double.hpp.
+// An expansion is a sum of nonoverlapping doubles in increasing magnitude, zero components
+// removed; its sign is the sign of its largest component. Sums (FAST-EXPANSION-SUM), products by
+// a double (SCALE-EXPANSION), products of expansions and COMPRESS follow Shewchuk, "Adaptive
+// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", Discrete Comput.
+// Geom. 18(3), 1997 (theorems 13, 19, 23), over the error-free transforms of error_free.hpp.
+// Expansion<N, Component> has fixed storage and the result types grow with the operations
+// (M + N components for a sum, 2 M N for a product), so capacity is never exceeded. Component is
+// double (the default, fast) or UnboundedDouble (unbounded_double.hpp), one algorithm for both.
+// With double components a polynomial of degree <= 4 is exact when every nonzero input lies in
+// 2^-216 <= |x| <= 2^250 (every float widened to double does); outside that, is_exact() reports
+// every product that may have underflowed and every non-finite value, and sign.hpp re-runs with
+// UnboundedDouble. Proof: docs/proofs/exact-arithmetic.md#expansions
 #pragma once
 
 #include <array>

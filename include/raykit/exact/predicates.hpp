@@ -26,14 +26,8 @@
 //   plane_value_at(n, D, o, d, t)             sign(n . o + D + t (n . d))
 //   ray_triangle_edge_signs(o, d, a, b, c)    the three edge functions at once, fast (below)
 //
-// Degrees and sizes (the exact stage's capacities follow from the formulas): the largest is the
-// discriminant, degree 4, |b b| + |A C| <= 75 max|x|^4 -- the bound used for expansion.hpp's
-// double-expansion range 2^-216 <= |x| <= 2^250 for every nonzero input. Outside it sign_of
-// switches to unbounded-exponent components by itself, so every predicate is exact for every
-// finite input (predicates_test checks subnormals and 2^480 against GMP). The exception is
-// plane_parameters_compare, degree 6: its filters are the same, and its exact stage sizes its
-// buffers at run time and checks the same inexactness flags, so it too is exact everywhere.
-//
+// Every predicate is exact for every finite input; the largest, the discriminant (degree 4),
+// sets expansion.hpp's double range. Degrees and sizes: docs/proofs/exact-arithmetic.md#predicate-degrees
 // Cost of each stage: docs/performance.md#cost-of-the-predicate-stages.
 #pragma once
 

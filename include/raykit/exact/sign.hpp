@@ -4,29 +4,14 @@
 //   DoubleDouble value_of(relative_tolerance, polynomial, inputs...)
 //
 // The polynomial is any callable written once over generic numbers (usually a generic lambda
-// over Vec3<Number>, using + - * dot cross of vec.hpp): it is evaluated first over Filtered
-// (filtered.hpp: a double with a proven error bound) and, only when that bound cannot decide,
-// over more accurate number types (see Stages). Inputs are double, Vec3<double> or
-// Vec2<double>; float, Vec3<float> and Vec2<float> are widened exactly. Each component is
-// lifted to the number type. (Integer constants inside the polynomial: write them as doubles,
-// e.g. 2.0 * b, or as sums, b + b.)
-//
-// Stages. 1: Filtered (decides almost every call). 1b: FilteredDoubleDouble (nearly degenerate
-// calls; value_of at double precision). 2: Expansion<1> inputs (double components),
-// exact in expansion.hpp's range (for degree <= 4: every nonzero input in 2^-216 .. 2^250) and
-// reporting through is_exact() whenever a product might have underflowed or anything
-// overflowed. 3 (only then): Expansion<1, UnboundedDouble> inputs, the same algorithms with an
-// unbounded exponent, exact for every finite double input (subnormals, 1e300 next to 1e-300).
-// So sign_of is exact for all finite inputs, scaled_value_of is as accurate as stated for every
-// finite input, and value_of's double-double whenever the value is within double's normal range. Non-finite inputs give a
-// defined but meaningless answer (the methods reject them before asking).
-//
-// Statistics. When the macro RAYKIT_EXACT_STATISTICS is defined before raykit is included,
-// statistics() counts, per thread, how many evaluations a filter decided (filtered: Filtered,
-// FilteredDoubleDouble, or ray_triangle_edge_signs' semi-static filter) and how many needed the
-// exact expansion stage (exact; unbounded: how many of those also needed UnboundedDouble). Without the macro nothing is counted and statistics()
-// stays zero. The macro never changes a result. Define it the same way in every translation
-// unit of a program (the counting code is inline).
+// over Vec3<Number>; write integer constants as doubles, 2.0 * b). Inputs: double, Vec2 or Vec3
+// of double; float ones are widened exactly. Stages, each only when the previous cannot decide:
+// Filtered, FilteredDoubleDouble, expansions of doubles, expansions of UnboundedDouble. sign_of
+// is exact for every finite input, value_of's double-double whenever the value is within
+// double's normal range; non-finite inputs give a defined but meaningless answer.
+// With RAYKIT_EXACT_STATISTICS defined (alike in every translation unit), statistics() counts
+// per thread which stage decided; it never changes a result.
+// Details: docs/proofs/exact-arithmetic.md#sign-stages
 #pragma once
 
 #include <cmath>

@@ -1,29 +1,13 @@
 // raykit — UnboundedDouble: a binary64 significand with an unbounded (int) exponent, and its
 // error-free transforms; the component type of the expansions that never overflow or underflow.
 //
-// Expansions of doubles (expansion.hpp) are exact only while no product underflows below
-// 2^-1074 and nothing overflows. An input set such as {1e300, 1e-300} or a subnormal
-// coordinate next to ordinary ones has exact polynomial values that no double can hold. For
-// those rare inputs sign.hpp re-runs the exact stage with Expansion<N, UnboundedDouble>: the
-// very same expansion algorithms over this component type, whose arithmetic is binary64's with
-// the exponent range removed (53-bit significands, round to nearest with ties to even). Every
-// theorem of Shewchuk 1997 used by expansion.hpp assumes exactly such a p-bit arithmetic
-// (p = 53) and nothing about the exponent range, so the results are exact for every finite
-// double input (while the int exponents, which only add, stay far from INT_MAX).
-//
-// Representation: value = significand * 2^exponent with significand == 0 or
-// 1 <= |significand| < 2.
-// Operations and why each equals the exponent-unbounded rounded operation:
-//   two_sum(a, b): let a have the larger exponent, k = exponent(a) - exponent(b).
-//     k > 1000: |b| < 2^(exponent(a) - 999) is far below half an ulp of a (2^(exponent(a)-53),
-//       or 2^(exponent(a)-54) just below a power of two), so RN(a + b) = a and the error is b.
-//     k <= 1000: b's significand scaled by 2^-k is >= 2^-1000 in magnitude with its lowest
-//       bit >= 2^-1052, so it is exact, and binary64's two_sum of the two significands (both in
-//       a common unit 2^exponent(a), no underflow, no overflow since |sum| < 4) is exactly the
-//       rounded sum and its exact error, in that unit.
-//   two_product(a, b): the significands' product lies in [1, 4): binary64's fma-based
-//     two_product is exact for it (no underflow: the error is a multiple of 2^-104), and the
-//     exponents add.
+// sign.hpp re-runs the exact stage with Expansion<N, UnboundedDouble> when expansions of doubles
+// may be inexact (inputs such as {1e300, 1e-300} or subnormal coordinates). The arithmetic is
+// binary64's with the exponent range removed (53-bit significands, round to nearest with ties to
+// even), which is all that Shewchuk 1997's theorems assume, so the results are exact for every
+// finite double input. Representation: value = significand * 2^exponent with significand == 0
+// or 1 <= |significand| < 2.
+// Proof: docs/proofs/exact-arithmetic.md#unbounded-double
 #pragma once
 
 #include <cmath>
