@@ -33,7 +33,7 @@ bool all_nan(const std::array<T, 3>& w) {
 }
 
 // Bounds asserted by the accuracy test: the worst measured over 1.2e6 cases of its family (six
-// seeds; barycentric.hpp) with a margin of about 1.5, for the coordinates and for |sum - 1|.
+// seeds; docs/proofs/exact-arithmetic.md#barycentric-error) with a margin of about 1.5, for the coordinates and for |sum - 1|.
 template <class T>
 constexpr double barycentric_bound() {
   return std::is_same_v<T, float> ? 1.2e-6 : 2.5e-15;

@@ -6,28 +6,12 @@
 // same function objects can be given to value_of for accurate values (t numerators and so on).
 // Callers widen float inputs exactly (convert<double>, or pass Vec3<float>: sign_of widens).
 //
-//   ray_edge_sign(o, d, p, q)                 sign(d . ((p - o) x (q - o)))
-//   orient3d(a, b, c, p)                      sign(((b - a) x (c - a)) . (p - a))
-//   normal_dot_sign(a, b, c, v)               sign(((b - a) x (c - a)) . v)
-//   normal_component_sign(a, b, c, axis)      sign(((b - a) x (c - a))[axis])
-//   plane_parameter_compare(a, b, c, o, d, t) sign(n . (a - o) - t (n . d)), n = (b-a) x (c-a)
-//   plane_parameters_compare(o, d, a1, b1, c1, a2, b2, c2)
-//                                             sign(t1 - t2), t_i = n_i . (a_i - o) / (n_i . d)
-//   orient2d(a, b, c)                         sign((b - a) x (c - a)), 2-D
-//   sphere (f = o - center, A = d.d, b = f.d, C = f.f - r r):
-//   sphere_origin_side(o, center, r)          sign(C): -1 inside, 0 on, +1 outside
-//   sphere_b_sign(o, d, center)               sign(b)
-//   sphere_discriminant_sign(o, d, center, r) sign(b b - A C)
-//   sphere_value_at(o, d, center, r, t)       sign(A t^2 + 2 b t + C) = sign(|o + t d - c|^2 - r^2)
-//   sphere_vertex_compare(o, d, center, t)    sign(t A + b)
-//   plane (normal n, offset D; the plane n . x + D = 0):
-//   plane_dot_sign(n, d)                      sign(n . d)
-//   plane_value_sign(n, D, p)                 sign(n . p + D)
-//   plane_value_at(n, D, o, d, t)             sign(n . o + D + t (n . d))
-//   ray_triangle_edge_signs(o, d, a, b, c)    the three edge functions at once, fast (below)
+// Each predicate below states its polynomial; ray_triangle_edge_signs gives the three edge
+// functions of a ray and a triangle at once, behind a semi-static filter.
 //
 // Every predicate is exact for every finite input; the largest, the discriminant (degree 4),
-// sets expansion.hpp's double range. Degrees and sizes: docs/proofs/exact-arithmetic.md#predicate-degrees
+// sets expansion.hpp's double range.
+// Degrees and sizes: docs/proofs/exact-arithmetic.md#predicate-degrees
 // Cost of each stage: docs/performance.md#cost-of-the-predicate-stages.
 #pragma once
 
@@ -257,18 +241,22 @@ struct EdgeMoment {
 
 }  // namespace polynomials
 
+// sign(d . ((p - o) x (q - o)))
 [[nodiscard]] inline int ray_edge_sign(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& p,
                                        const Vec3<double>& q) noexcept {
   return sign_of(polynomials::RayEdge{}, o, d, p, q);
 }
+// sign(((b - a) x (c - a)) . (p - a))
 [[nodiscard]] inline int orient3d(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c,
                                   const Vec3<double>& p) noexcept {
   return sign_of(polynomials::Orient3d{}, a, b, c, p);
 }
+// sign(((b - a) x (c - a)) . v)
 [[nodiscard]] inline int normal_dot_sign(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c,
                                          const Vec3<double>& v) noexcept {
   return sign_of(polynomials::NormalDot{}, a, b, c, v);
 }
+// sign(((b - a) x (c - a))[axis])
 [[nodiscard]] inline int normal_component_sign(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c,
                                                std::size_t axis) noexcept {
   const auto component = [axis](const auto& p, const auto& q, const auto& r) {
@@ -279,6 +267,7 @@ struct EdgeMoment {
   };
   return sign_of(component, a, b, c);
 }
+// sign(n . (a - o) - t (n . d)), n = (b - a) x (c - a)
 [[nodiscard]] inline int plane_parameter_compare(const Vec3<double>& a, const Vec3<double>& b, const Vec3<double>& c,
                                                  const Vec3<double>& o, const Vec3<double>& d,
                                                  double t) noexcept {
@@ -323,36 +312,47 @@ template <class C>
   return *detail::plane_parameter_difference_exact_sign<UnboundedDouble>(o, d, a1, b1, c1, a2, b2, c2) *
          denominator_signs;
 }
+// sign((b - a) x (c - a)), 2-D
 [[nodiscard]] inline int orient2d(const Vec2<double>& a, const Vec2<double>& b,
                                   const Vec2<double>& c) noexcept {
   return sign_of(polynomials::Orient2d{}, a, b, c);
 }
+// Sphere predicates: f = o - center, A = d.d, b = f.d, C = f.f - r r.
+// sign(C): -1 inside, 0 on, +1 outside
 [[nodiscard]] inline int sphere_origin_side(const Vec3<double>& o, const Vec3<double>& center,
                                             double r) noexcept {
   return sign_of(polynomials::SphereC{}, o, center, r);
 }
+// sign(b)
 [[nodiscard]] inline int sphere_b_sign(const Vec3<double>& o, const Vec3<double>& d,
                                        const Vec3<double>& center) noexcept {
   return sign_of(polynomials::SphereB{}, o, d, center);
 }
+// sign(b b - A C)
 [[nodiscard]] inline int sphere_discriminant_sign(const Vec3<double>& o, const Vec3<double>& d,
                                                   const Vec3<double>& center, double r) noexcept {
   return sign_of(polynomials::SphereDiscriminant{}, o, d, center, r);
 }
+// sign(A t^2 + 2 b t + C) = sign(|o + t d - c|^2 - r^2)
 [[nodiscard]] inline int sphere_value_at(const Vec3<double>& o, const Vec3<double>& d, const Vec3<double>& center,
                                          double r, double t) noexcept {
   return sign_of(polynomials::SphereValueAt{}, o, d, center, r, t);
 }
+// sign(t A + b)
 [[nodiscard]] inline int sphere_vertex_compare(const Vec3<double>& o, const Vec3<double>& d,
                                                const Vec3<double>& center, double t) noexcept {
   return sign_of(polynomials::SphereVertexCompare{}, o, d, center, t);
 }
+// Plane predicates: the plane n . x + D = 0 (normal n, offset D).
+// sign(n . d)
 [[nodiscard]] inline int plane_dot_sign(const Vec3<double>& n, const Vec3<double>& d) noexcept {
   return sign_of(polynomials::PlaneDot{}, n, d);
 }
+// sign(n . p + D)
 [[nodiscard]] inline int plane_value_sign(const Vec3<double>& n, double D, const Vec3<double>& p) noexcept {
   return sign_of(polynomials::PlaneValue{}, n, D, p);
 }
+// sign(n . o + D + t (n . d))
 [[nodiscard]] inline int plane_value_at(const Vec3<double>& n, double D, const Vec3<double>& o, const Vec3<double>& d,
                                         double t) noexcept {
   return sign_of(polynomials::PlaneValueAt{}, n, D, o, d, t);
