@@ -77,18 +77,9 @@ namespace detail {
 
 // RN(X 2^exponent), X = x.hi + x.lo normalised (hi = fl(hi + lo), |lo| <= ulp(hi) / 2), finite,
 // rounded to double once: overflow to +-inf, underflow to the correctly rounded subnormal.
-// Normal result (ilogb(hi) + exponent >= -1022, or overflow): hi = RN_53(X), and scaling by a
-// power of two maps double's grid of one binade onto another's, so ldexp(hi, exponent) (exact,
-// or inf) is RN(X 2^exponent); at the binade 2^-1022 the subnormal grid has the same spacing
-// 2^-1074 as the binade above, so a hi just above it also rounds correctly.
-// Subnormal result: the grid is g = 2^-1074, G = g 2^-exponent in X's units. y = ldexp(hi,
-// exponent) is hi rounded to that grid (one IEEE multiplication by a power of two), and
-// Y = ldexp(y, -exponent) (exact, |Y| <= 2|hi|) is hi rounded to G. hi - Y is exact: for
-// G <= |hi|, |hi - Y| <= G/2 puts Y within [hi/2, 2 hi] (Sterbenz); for G > |hi|, Y is 0 or
-// +-G with |hi| >= G/2 (Sterbenz again). The remainder r = (hi - Y) + lo is exact as a
-// two_sum, and |r| <= G/2 + ulp(hi)/2 <= G (ulp(hi) < G here, as the result has fewer than 53
-// bits). So RN(X 2^exponent) is y, or its neighbour y +- g when |r| > G/2, or at |r| = G/2 the
-// one of the two that is even (a tie).
+// A subnormal result is hi rounded to the subnormal grid, moved to its neighbour when the exact
+// remainder exceeds half a grid step (ties to even).
+// Proof: docs/proofs/exact-arithmetic.md#scaled-rounding
 [[nodiscard]] inline double scaled_to_double(const DoubleDouble& x, int exponent) noexcept {
   if (x.hi == 0 || !std::isfinite(x.hi)) return x.hi;
   if (std::ilogb(x.hi) + exponent >= -1022) return std::ldexp(x.hi, exponent);

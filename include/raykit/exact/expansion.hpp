@@ -42,7 +42,8 @@ namespace detail {
 [[nodiscard]] inline bool is_finite_component(const UnboundedDouble&) noexcept { return true; }
 [[nodiscard]] inline double to_double(double x) noexcept { return x; }
 [[nodiscard]] inline double to_double(const UnboundedDouble& x) noexcept { return x.to_double(); }
-// A two_product that may not be exact (see the top of this file): |hi| < 2^-968 or overflow.
+// A two_product that may not be exact: |hi| < 2^-968 or overflow
+// (docs/proofs/exact-arithmetic.md#expansions).
 [[nodiscard]] inline bool may_be_inexact(const DoubleDouble& product) noexcept {
   return !two_product_is_certainly_exact(product);
 }
@@ -221,8 +222,8 @@ class Expansion {
   [[nodiscard]] const Component* data() const noexcept { return components_.data(); }
 
   // False when the value may be wrong: an operation overflowed, a product may have lost bits to
-  // underflow, or a non-finite double was lifted (see the top of this file). Always true for
-  // UnboundedDouble components built from finite doubles.
+  // underflow, or a non-finite double was lifted (docs/proofs/exact-arithmetic.md#expansions).
+  // Always true for UnboundedDouble components built from finite doubles.
   [[nodiscard]] bool is_exact() const noexcept {
     if (inexact_) return false;
     for (std::size_t i = 0; i < size_; ++i) {
@@ -257,14 +258,7 @@ class Expansion {
 
   // hi + lo within relative error 2^-104 (1 + 2^-50) of the value, |lo| <= ulp(hi) / 2
   // (for UnboundedDouble components: as long as the value is within double's normal range).
-  // Proof. Let X be the value, h = compress(e) and hi' = its top component: by theorem 23,
-  // R = X - hi' satisfies |R| < ulp(hi') <= 2^-52 |hi'|, and R is exactly the sum of the other
-  // components. Compressing those again gives a top component lo' with |R - lo'| < ulp(lo')
-  // <= 2^-52 |lo'|. So |lo'| < |R| / (1 - 2^-52) and |hi'| <= |X| + |R| gives
-  // |hi'| < |X| / (1 - 2^-52); hence |X - (hi' + lo')| = |R - lo'| < 2^-52 |lo'|
-  // < 2^-104 |X| / (1 - 2^-52)^2 <= 2^-104 (1 + 2^-50) |X|. fast_two_sum(hi', lo') (valid:
-  // |lo'| < ulp(hi') so exponent(hi') >= exponent(lo')) renormalises without changing hi' + lo'.
-  // Zero gives {0, 0}.
+  // Zero gives {0, 0}. Proof: docs/proofs/exact-arithmetic.md#expansion-to-double-double
   [[nodiscard]] DoubleDouble to_double_double() const noexcept {
     std::array<Component, N> work;
     for (std::size_t i = 0; i < size_; ++i) work[i] = components_[i];
@@ -279,15 +273,7 @@ class Expansion {
 
   // The value as a ScaledDoubleDouble, to relative error < 2^-104 (1 + 2^-50) + 2^-1072
   // whatever its magnitude; the significand's hi is 0 or at least 2^-900 in magnitude.
-  // Double components: the value is a sum of doubles, so an integer multiple of 2^-1074, and
-  // to_double_double keeps its relative accuracy even below the normal range: in its proof,
-  // a subnormal hi' or lo' has ulp 2^-1074, and R - lo' (or R itself) is then a multiple of
-  // 2^-1074 smaller than 2^-1074 in magnitude, i.e. zero. (Overflow cannot occur: is_exact().)
-  // UnboundedDouble components: the proof of to_double_double holds verbatim in the
-  // exponent-unbounded arithmetic; hi' is returned as its significand (|hi| in [1, 2)) with
-  // exponent E = exponent(hi'), and lo' as lo'.significand 2^(exponent(lo') - E), which is
-  // exact unless it falls below 2^-1074 (an absolute error below 2^-1074 <= 2^-1074 |hi|).
-  // The final fast_two_sum is valid as in to_double_double (|lo| < ulp(hi)).
+  // Proof (both component types): docs/proofs/exact-arithmetic.md#scaled-double-double
   [[nodiscard]] ScaledDoubleDouble to_scaled_double_double() const noexcept {
     if constexpr (std::is_same_v<Component, double>) {
       // A tiny hi is moved into the normal range (frexp, and lo scaled up: exact), so that
@@ -394,11 +380,12 @@ template <std::size_t N, class C>
   return e * Expansion<1, C>(x);
 }
 
-// The exact sign of p q - r s, or nothing when an input or a product may be inexact (see the
-// top of this file). For factors of degree 3 the product's static capacity 2 M N would be tens of
-// thousands of components (hundreds of KB on the stack), so the two products and their
-// difference live in heap buffers sized by the factors' actual lengths instead; this is the
-// rare exact stage of a degree-6 predicate, where an allocation costs nothing that matters.
+// The exact sign of p q - r s, or nothing when an input or a product may be inexact
+// (docs/proofs/exact-arithmetic.md#expansions). For factors of degree 3 the product's static
+// capacity 2 M N would be tens of thousands of components (hundreds of KB on the stack), so
+// the two products and their difference live in heap buffers sized by the factors' actual
+// lengths instead; this is the rare exact stage of a degree-6 predicate, where an allocation
+// costs nothing that matters.
 template <std::size_t M, std::size_t N, class C>
 [[nodiscard]] std::optional<int> product_difference_sign(const Expansion<M, C>& p, const Expansion<N, C>& q,
                                                          const Expansion<M, C>& r, const Expansion<N, C>& s) {
