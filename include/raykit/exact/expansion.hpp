@@ -1,53 +1,17 @@
 // raykit — exact arithmetic on expansions (Shewchuk 1997): sums and products of doubles, exact.
 //
-// An expansion is a sum x = e_0 + e_1 + ... + e_{k-1} of doubles that are nonoverlapping (the
-// lowest set bit of |e_{i+1}| is above the highest set bit of |e_i|) and in increasing magnitude,
-// with zero components removed. Its sign is the sign of its largest component (the lower ones
-// sum to less than one unit of that component's lowest bit). Sums and products of expansions
-// are computed exactly with the error-free transforms of error_free.hpp, following
-//   Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
-//   Predicates", Discrete Comput. Geom. 18(3), 1997:
-//   sum: FAST-EXPANSION-SUM with zero elimination (theorem 13: strongly nonoverlapping inputs
-//        give a strongly nonoverlapping output under round-to-even),
-//   product by a double: SCALE-EXPANSION with zero elimination (theorem 19: nonadjacent input
-//        gives nonadjacent output under round-to-even; nonadjacent implies strongly
-//        nonoverlapping),
-//   product of expansions: the sum of the products of one by each component of the other
-//        (section 2.8),
-//   COMPRESS (section 2.8, theorem 23: the result is nonoverlapping and its largest component
-//        approximates the value with an error smaller than one ulp of that component).
-// A single double, and the output of two_sum / two_product, are nonadjacent, so every
-// expansion built by these operations from doubles satisfies the theorems' preconditions.
-//
-// Capacity. Expansion<N> holds at most N components (fixed storage, no allocation). The result
-// types grow with the operations, so capacity can never be exceeded:
-//   Expansion<M> + Expansion<N> -> Expansion<M + N>,  Expansion<M> * Expansion<N> ->
-//   Expansion<2 M N>; a double counts as Expansion<1>.
-// Polynomials are written once over generic Vec3 (vec.hpp) and evaluated over Expansion<1>
-// inputs; e.g. the triple product d . ((p - o) x (q - o)) comes out as an Expansion<96>.
-//
-// Exact range (Shewchuk's assumptions: no overflow, no underflow in products). Sums never lose
-// anything to underflow (a sum of doubles with a subnormal result is exact); only an overflow,
-// or a product whose exact rounding error has bits below 2^-1074, can make a result inexact.
-// A double with |x| >= 2^-L is an integer multiple of 2^-(L + 52), so every component of a
-// degree-k subexpression of such inputs is a multiple of 2^-k(L + 52). Hence a polynomial of
-// degree m is evaluated exactly when every input x satisfies
-//     x == 0  or  2^-L <= |x|,  with  m (L + 52) <= 1074,
-// and the polynomial with every coefficient and input replaced by its absolute value stays
-// below 2^1020 (partial sums in the algorithms are bounded by twice the absolute values of
-// the expansions involved). For raykit's predicates (degree <= 4, absolute value at most
-// 75 max|x|^4, see predicates.hpp) that is: every nonzero input in 2^-216 <= |x| <= 2^250
-// (about 1.9e-65 .. 1.8e75). The oracle's 1e-20 .. 1e20 is well inside, and so is every finite
-// float widened to double (floats are multiples of 2^-149, 4 * 149 <= 1074, and |x| < 2^128).
-// Outside it nothing is silent: every two_product whose result is below 2^-968 in magnitude
-// (the only ones whose error can have bits below 2^-1074: for |a b| >= 2^-969, lsb(a) lsb(b) >=
-// 2^-1073) or non-finite marks the result, and so does any non-finite component; is_exact()
-// reports it. sign.hpp then re-runs the same algorithms with the component type
-// UnboundedDouble (unbounded_double.hpp), which is exact for every finite double input.
-//
-// Component types. Expansion<N, Component>: Component = double (the default, fast) or
-// UnboundedDouble; the algorithms below are written once for both, over the overloaded
-// two_sum, fast_two_sum, two_product of error_free.hpp and unbounded_double.hpp.
+// An expansion is a sum of nonoverlapping doubles in increasing magnitude, zero components
+// removed; its sign is the sign of its largest component. Sums (FAST-EXPANSION-SUM), products by
+// a double (SCALE-EXPANSION), products of expansions and COMPRESS follow Shewchuk, "Adaptive
+// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", Discrete Comput.
+// Geom. 18(3), 1997 (theorems 13, 19, 23), over the error-free transforms of error_free.hpp.
+// Expansion<N, Component> has fixed storage and the result types grow with the operations
+// (M + N components for a sum, 2 M N for a product), so capacity is never exceeded. Component is
+// double (the default, fast) or UnboundedDouble (unbounded_double.hpp), one algorithm for both.
+// With double components a polynomial of degree <= 4 is exact when every nonzero input lies in
+// 2^-216 <= |x| <= 2^250 (every float widened to double does); outside that, is_exact() reports
+// every product that may have underflowed and every non-finite value, and sign.hpp re-runs with
+// UnboundedDouble. Proof: docs/proofs/exact-arithmetic.md#expansions
 #pragma once
 
 #include <array>
@@ -78,7 +42,8 @@ namespace detail {
 [[nodiscard]] inline bool is_finite_component(const UnboundedDouble&) noexcept { return true; }
 [[nodiscard]] inline double to_double(double x) noexcept { return x; }
 [[nodiscard]] inline double to_double(const UnboundedDouble& x) noexcept { return x.to_double(); }
-// A two_product that may not be exact (see the top of this file): |hi| < 2^-968 or overflow.
+// A two_product that may not be exact: |hi| < 2^-968 or overflow
+// (docs/proofs/exact-arithmetic.md#expansions).
 [[nodiscard]] inline bool may_be_inexact(const DoubleDouble& product) noexcept {
   return !two_product_is_certainly_exact(product);
 }
@@ -257,8 +222,8 @@ class Expansion {
   [[nodiscard]] const Component* data() const noexcept { return components_.data(); }
 
   // False when the value may be wrong: an operation overflowed, a product may have lost bits to
-  // underflow, or a non-finite double was lifted (see the top of this file). Always true for
-  // UnboundedDouble components built from finite doubles.
+  // underflow, or a non-finite double was lifted (docs/proofs/exact-arithmetic.md#expansions).
+  // Always true for UnboundedDouble components built from finite doubles.
   [[nodiscard]] bool is_exact() const noexcept {
     if (inexact_) return false;
     for (std::size_t i = 0; i < size_; ++i) {
@@ -293,14 +258,7 @@ class Expansion {
 
   // hi + lo within relative error 2^-104 (1 + 2^-50) of the value, |lo| <= ulp(hi) / 2
   // (for UnboundedDouble components: as long as the value is within double's normal range).
-  // Proof. Let X be the value, h = compress(e) and hi' = its top component: by theorem 23,
-  // R = X - hi' satisfies |R| < ulp(hi') <= 2^-52 |hi'|, and R is exactly the sum of the other
-  // components. Compressing those again gives a top component lo' with |R - lo'| < ulp(lo')
-  // <= 2^-52 |lo'|. So |lo'| < |R| / (1 - 2^-52) and |hi'| <= |X| + |R| gives
-  // |hi'| < |X| / (1 - 2^-52); hence |X - (hi' + lo')| = |R - lo'| < 2^-52 |lo'|
-  // < 2^-104 |X| / (1 - 2^-52)^2 <= 2^-104 (1 + 2^-50) |X|. fast_two_sum(hi', lo') (valid:
-  // |lo'| < ulp(hi') so exponent(hi') >= exponent(lo')) renormalises without changing hi' + lo'.
-  // Zero gives {0, 0}.
+  // Zero gives {0, 0}. Proof: docs/proofs/exact-arithmetic.md#expansion-to-double-double
   [[nodiscard]] DoubleDouble to_double_double() const noexcept {
     std::array<Component, N> work;
     for (std::size_t i = 0; i < size_; ++i) work[i] = components_[i];
@@ -315,15 +273,7 @@ class Expansion {
 
   // The value as a ScaledDoubleDouble, to relative error < 2^-104 (1 + 2^-50) + 2^-1072
   // whatever its magnitude; the significand's hi is 0 or at least 2^-900 in magnitude.
-  // Double components: the value is a sum of doubles, so an integer multiple of 2^-1074, and
-  // to_double_double keeps its relative accuracy even below the normal range: in its proof,
-  // a subnormal hi' or lo' has ulp 2^-1074, and R - lo' (or R itself) is then a multiple of
-  // 2^-1074 smaller than 2^-1074 in magnitude, i.e. zero. (Overflow cannot occur: is_exact().)
-  // UnboundedDouble components: the proof of to_double_double holds verbatim in the
-  // exponent-unbounded arithmetic; hi' is returned as its significand (|hi| in [1, 2)) with
-  // exponent E = exponent(hi'), and lo' as lo'.significand 2^(exponent(lo') - E), which is
-  // exact unless it falls below 2^-1074 (an absolute error below 2^-1074 <= 2^-1074 |hi|).
-  // The final fast_two_sum is valid as in to_double_double (|lo| < ulp(hi)).
+  // Proof (both component types): docs/proofs/exact-arithmetic.md#scaled-double-double
   [[nodiscard]] ScaledDoubleDouble to_scaled_double_double() const noexcept {
     if constexpr (std::is_same_v<Component, double>) {
       // A tiny hi is moved into the normal range (frexp, and lo scaled up: exact), so that
@@ -430,11 +380,12 @@ template <std::size_t N, class C>
   return e * Expansion<1, C>(x);
 }
 
-// The exact sign of p q - r s, or nothing when an input or a product may be inexact (see the
-// top of this file). For factors of degree 3 the product's static capacity 2 M N would be tens of
-// thousands of components (hundreds of KB on the stack), so the two products and their
-// difference live in heap buffers sized by the factors' actual lengths instead; this is the
-// rare exact stage of a degree-6 predicate, where an allocation costs nothing that matters.
+// The exact sign of p q - r s, or nothing when an input or a product may be inexact
+// (docs/proofs/exact-arithmetic.md#expansions). For factors of degree 3 the product's static
+// capacity 2 M N would be tens of thousands of components (hundreds of KB on the stack), so
+// the two products and their difference live in heap buffers sized by the factors' actual
+// lengths instead; this is the rare exact stage of a degree-6 predicate, where an allocation
+// costs nothing that matters.
 template <std::size_t M, std::size_t N, class C>
 [[nodiscard]] std::optional<int> product_difference_sign(const Expansion<M, C>& p, const Expansion<N, C>& q,
                                                          const Expansion<M, C>& r, const Expansion<N, C>& s) {
