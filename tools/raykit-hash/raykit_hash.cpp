@@ -12,7 +12,7 @@
 // for a t beyond T's range) as the miss it used to be; "max" counts those hits.
 //
 //   raykit-hash [--cases N] [--seed S] [--oracle N] [--no-triangle-oracle] [--dump FILE]
-//               [--show-disagreements]
+//               [--show-disagreements] [--trace ROW]
 //
 // --oracle N compares the t of the exact methods' hits with the CGAL oracle's correctly rounded
 // t on the first N cases of every family and prints how many ulps they are off; --dump writes
@@ -89,6 +89,7 @@ std::map<std::string, Row> rows;
 std::FILE* dump = nullptr;
 bool show_disagreements = false;
 bool oracle_for_triangles = true;
+std::string traced_row;  // --trace ROW: every result of that row, one line each
 std::uint64_t input_cases = 0;
 
 template <class T>
@@ -119,6 +120,11 @@ std::uint64_t ulp_distance(T x, T y) {
 template <class T>
 void record(Row& row, bool hit, const std::vector<std::uint64_t>& payload, T t, bool exact_method,
             const std::optional<std::pair<bool, T>>& oracle, bool dumped) {
+  if (!traced_row.empty() && &row == &rows[traced_row]) {
+    std::printf("trace %llu %d %a", static_cast<unsigned long long>(row.cases), hit, static_cast<double>(t));
+    for (std::uint64_t p : payload) std::printf(" %016llx", static_cast<unsigned long long>(p));
+    std::printf("\n");
+  }
   ++row.cases;
   row.full.add(hit);
   row.decisions.add(hit);
@@ -437,8 +443,9 @@ int main(int argc, char** argv) {
     else if (arg == "--dump") dump_path = value();
     else if (arg == "--show-disagreements") show_disagreements = true;
     else if (arg == "--no-triangle-oracle") oracle_for_triangles = false;
+    else if (arg == "--trace") traced_row = value();
     else {
-      std::fprintf(stderr, "usage: raykit-hash [--cases N] [--seed S] [--oracle N] [--no-triangle-oracle] [--dump FILE] [--show-disagreements]\n");
+      std::fprintf(stderr, "usage: raykit-hash [--cases N] [--seed S] [--oracle N] [--no-triangle-oracle] [--dump FILE] [--show-disagreements] [--trace ROW]\n");
       return 2;
     }
   }
