@@ -4,14 +4,17 @@
 #   bash tools/test.sh              the suite, RelWithDebInfo, in ./build
 #   bash tools/test.sh --sanitize   the same suite built with AddressSanitizer and
 #                                   UndefinedBehaviorSanitizer (-fno-sanitize-recover=all: any
-#                                   report fails the test), in ./build-sanitize; the benchmarks
-#                                   (tools/bench) are left out of that build
+#                                   report fails the test), in ./build-sanitize; the tools
+#                                   (raykit-cast, raykit-audit, raykit-hash, the benchmarks) and
+#                                   their tests (cast_test, audit_test) are left out of that build:
+#                                   the sanitizers watch the library, its compiled parts and the
+#                                   oracle, and CI's time goes to the kernel's suites
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/tools/install-deps.sh"
 if [ "${1:-}" = "--sanitize" ]; then
   export BUILD_DIR=${BUILD_DIR:-$root/build-sanitize}
-  bash "$root/tools/build.sh" -DRAYKIT_BUILD_BENCH=OFF \
+  bash "$root/tools/build.sh" -DRAYKIT_BUILD_TOOLS=OFF -DRAYKIT_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
