@@ -18,6 +18,9 @@ if [ "${1:-}" = "--sanitize" ]; then
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # The [oracle] families at 20,000 cases each instead of 100,000: the full count runs in the
+  # plain suite; under the sanitizers the suites look for memory and UB errors, not rare cases.
+  export RAYKIT_ORACLE_CASES=${RAYKIT_ORACLE_CASES:-20000}
 else
   bash "$root/tools/build.sh"
 fi
