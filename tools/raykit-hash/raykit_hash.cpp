@@ -185,6 +185,28 @@ std::vector<std::uint64_t> triangle_payload(const Triangle<T>& tri, const std::o
   return p;
 }
 
+// Records one result in its method's row and in that method's row for the case's family;
+// `dumped`: the method's row writes its ulp distance to --dump. `decision`, when given, is
+// folded into the decisions hash of both rows (classify's relation, the sphere's entering).
+template <class T>
+void record_method(const std::string& prefix, const char* name, const std::string& family, bool hit,
+                   const std::vector<std::uint64_t>& payload, T t, bool exact_method,
+                   const std::optional<std::pair<bool, T>>& oracle, bool dumped,
+                   std::optional<std::uint64_t> decision = std::nullopt) {
+  for (const std::string key : {prefix + name, prefix + name + "  [" + family + "]"}) {
+    Row& row = rows[key];
+    record<T>(row, hit, payload, t, exact_method, oracle, dumped && key == prefix + name);
+    if (decision) row.decisions.add(*decision);
+  }
+}
+
+// The payload of a hit that is only its t.
+template <class Hit>
+std::vector<std::uint64_t> t_payload(const std::optional<Hit>& hit) {
+  if (!hit) return {};
+  return {bits_of(hit->t)};
+}
+
 Cull cull_of(std::size_t index) { return index % 5 == 3 ? Cull::back : index % 5 == 4 ? Cull::front : Cull::none; }
 
 template <class T>
@@ -198,10 +220,8 @@ void run_triangle(const std::string& family, const TriangleCase<T>& c, std::size
   }
   const auto go = [&](const char* name, const std::optional<TriangleHit<T>>& hit, bool exact_method,
                       const std::optional<std::pair<bool, T>>& o) {
-    Row& row = rows[prefix + name + "  [" + family + "]"];
-    record<T>(row, hit.has_value(), triangle_payload(c.tri, hit, true), hit ? hit->t : T(0), exact_method, o, false);
-    Row& all = rows[prefix + name];
-    record<T>(all, hit.has_value(), triangle_payload(c.tri, hit, true), hit ? hit->t : T(0), exact_method, o, false);
+    record_method<T>(prefix, name, family, hit.has_value(), triangle_payload(c.tri, hit, true),
+                     hit ? hit->t : T(0), exact_method, o, false);
   };
   go("moller_trumbore", intersect(c.ray, c.tri, moller_trumbore, cull), false, std::nullopt);
   go("watertight", intersect(c.ray, c.tri, watertight, cull), false, std::nullopt);
@@ -209,12 +229,9 @@ void run_triangle(const std::string& family, const TriangleCase<T>& c, std::size
   go("exact", intersect(c.ray, c.tri, exact, cull), true, answer);
   go("exact_half_open", intersect(c.ray, c.tri, exact_half_open, cull), true, std::nullopt);
   const TriangleRelation relation = classify(c.ray, c.tri);
-  for (const std::string key : {prefix + "classify", prefix + "classify  [" + family + "]"}) {
-    Row& row = rows[key];
-    const bool hit = relation != TriangleRelation::miss;
-    record<T>(row, hit, {static_cast<std::uint64_t>(relation)}, T(0), false, std::nullopt, false);
-    row.decisions.add(static_cast<std::uint64_t>(relation));
-  }
+  record_method<T>(prefix, "classify", family, relation != TriangleRelation::miss,
+                   {static_cast<std::uint64_t>(relation)}, T(0), false, std::nullopt, false,
+                   static_cast<std::uint64_t>(relation));
   // barycentric() of the point the ray's t = 1 reaches (any point: the formula is hashed)
   const Vec3<T> p = c.ray.origin + c.ray.dir;
   const std::array<T, 3> b = barycentric(p, c.tri.a, c.tri.b, c.tri.c);
@@ -240,12 +257,9 @@ void run_sphere(const std::string& family, const SphereCase<T>& c, bool oracle_h
       h.add_vec(r.dir);
       payload.push_back(h.value);
     }
-    for (const std::string key : {prefix + name, prefix + name + "  [" + family + "]"}) {
-      Row& row = rows[key];
-      record<T>(row, hit.has_value(), payload, hit ? hit->t : T(0), exact_method,
-                exact_method ? answer : std::nullopt, exact_method && key == prefix + name);
-      if (hit) row.decisions.add(hit->entering);
-    }
+    record_method<T>(prefix, name, family, hit.has_value(), payload, hit ? hit->t : T(0), exact_method,
+                     exact_method ? answer : std::nullopt, exact_method,
+                     hit ? std::optional<std::uint64_t>(hit->entering) : std::nullopt);
   };
   go("naive", intersect(c.ray, c.sphere, naive), false);
   go("stable", intersect(c.ray, c.sphere, stable), false);
@@ -263,12 +277,8 @@ void run_plane(const std::string& family, const PlaneCase<T>& c, bool oracle_her
     if (o.hit && std::isinf(o.t) && o.in_plane) answer.reset();
   }
   const auto go = [&](const char* name, const std::optional<PlaneHit<T>>& hit, bool exact_method) {
-    std::vector<std::uint64_t> payload;
-    if (hit) payload = {bits_of(hit->t)};
-    for (const std::string key : {prefix + name, prefix + name + "  [" + family + "]"}) {
-      record<T>(rows[key], hit.has_value(), payload, hit ? hit->t : T(0), exact_method,
-                exact_method ? answer : std::nullopt, exact_method && key == prefix + name);
-    }
+    record_method<T>(prefix, name, family, hit.has_value(), t_payload(hit), hit ? hit->t : T(0), exact_method,
+                     exact_method ? answer : std::nullopt, exact_method);
   };
   go("naive", intersect(c.ray, c.plane, naive), false);
   const auto exact_hit = intersect(c.ray, c.plane, exact);
@@ -289,12 +299,8 @@ void run_polygon(const std::string& family, const PolygonCase<T>& c, bool oracle
     if (o.planar || o.zero_area) answer = std::make_pair(o.hit, o.t);
   }
   const auto go = [&](const char* name, const std::optional<PolygonHit<T>>& hit, bool exact_method) {
-    std::vector<std::uint64_t> payload;
-    if (hit) payload = {bits_of(hit->t)};
-    for (const std::string key : {prefix + name, prefix + name + "  [" + family + "]"}) {
-      record<T>(rows[key], hit.has_value(), payload, hit ? hit->t : T(0), exact_method,
-                exact_method ? answer : std::nullopt, exact_method && key == prefix + name);
-    }
+    record_method<T>(prefix, name, family, hit.has_value(), t_payload(hit), hit ? hit->t : T(0), exact_method,
+                     exact_method ? answer : std::nullopt, exact_method);
   };
   go("projected", intersect(c.ray, view, projected), false);
   go("triangulated", intersect(c.ray, view, triangulated), false);
