@@ -27,14 +27,7 @@ constexpr long double naive_inside_bound = 32;
 
 TEMPLATE_TEST_CASE("sphere naive: accuracy on well-conditioned hits", "[accuracy]", float, double) {
   using T = TestType;
-  FamilyErrors errors = well_conditioned_errors<T>(raykit::naive);
-  WARN("naive well-conditioned, " << type_name<T>() << " (ulp, worst/median): outside "
-                                  << double(errors.outside.worst()) << "/"
-                                  << double(errors.outside.median()) << "; inside "
-                                  << double(errors.inside.worst()) << "/"
-                                  << double(errors.inside.median()));
-  CHECK(errors.outside.worst() <= naive_outside_bound);
-  CHECK(errors.inside.worst() <= naive_inside_bound);
+  check_well_conditioned<T>(raykit::naive, "naive", naive_outside_bound, naive_inside_bound);
 }
 
 // The far family shows the collapse: naive's worst error grows like D/r, far beyond stable's

@@ -30,14 +30,7 @@ constexpr long double stable_far_bound = 8;
 
 TEMPLATE_TEST_CASE("sphere stable: accuracy on well-conditioned hits", "[accuracy]", float, double) {
   using T = TestType;
-  FamilyErrors errors = well_conditioned_errors<T>(raykit::stable);
-  WARN("stable well-conditioned, " << type_name<T>() << " (ulp, worst/median): outside "
-                                   << double(errors.outside.worst()) << "/"
-                                   << double(errors.outside.median()) << "; inside "
-                                   << double(errors.inside.worst()) << "/"
-                                   << double(errors.inside.median()));
-  CHECK(errors.outside.worst() <= stable_outside_bound);
-  CHECK(errors.inside.worst() <= stable_inside_bound);
+  check_well_conditioned<T>(raykit::stable, "stable", stable_outside_bound, stable_inside_bound);
 }
 
 TEMPLATE_TEST_CASE("sphere stable: accuracy on far spheres", "[accuracy]", float, double) {

@@ -325,4 +325,17 @@ const char* type_name() {
   return std::is_same_v<T, float> ? "float" : "double";
 }
 
+// The well-conditioned accuracy families of `method` (named `name` in the report): prints the
+// worst and median errors and checks the worst against the asserted bounds.
+template <class T, class Method>
+void check_well_conditioned(Method method, const char* name, long double outside_bound,
+                            long double inside_bound) {
+  FamilyErrors errors = well_conditioned_errors<T>(method);
+  WARN(name << " well-conditioned, " << type_name<T>() << " (ulp, worst/median): outside "
+            << double(errors.outside.worst()) << "/" << double(errors.outside.median()) << "; inside "
+            << double(errors.inside.worst()) << "/" << double(errors.inside.median()));
+  CHECK(errors.outside.worst() <= outside_bound);
+  CHECK(errors.inside.worst() <= inside_bound);
+}
+
 }  // namespace raykit_test
