@@ -484,6 +484,75 @@ TEST_CASE("the semi-static constant 43 covers the gamma_7 bound", "[unit]") {
   CHECK(ea::edge_filter_constant * 0x1p-53 * 0x1p-900 > 0x1p-948);
 }
 
+TEST_CASE("the semi-static constant 49 covers the gamma_8 bound", "[unit]") {
+  // Rederives plane_crossing_values' numerator constant (predicates.hpp) from its error analysis
+  // (docs/proofs/edge-filter.md#the-values-of-a-hit), in exact rationals: each of the 6
+  // monomials of A . (E_ca x E_ab) carries at most 8 roundings (three differences, a product,
+  // the cross product's subtraction, a product, two additions), so with the computed
+  // differences K = 6 gamma_8 / (1 - u)^3 in units of e^2 m; the computed bound
+  // fl(fl(fl(e e) m) * c u) >= c u (1 - u)^3 e^2 m must exceed K e^2 m + 0.9 u e^2 m.
+  const mpq_class u = rational(0x1p-53);
+  const mpq_class gamma8 = 8 * u / (1 - 8 * u);
+  const mpq_class K = 6 * gamma8 / ((1 - u) * (1 - u) * (1 - u));
+  CHECK(K < 48 * u * (1 + 12 * u));
+  const mpq_class needed = (K + mpq_class(9, 10) * u) / (u * (1 - u) * (1 - u) * (1 - u));
+  const mpz_class smallest = (needed.get_num() + needed.get_den() - 1) / needed.get_den();  // ceil
+  INFO("smallest integer constant: " << smallest.get_str());
+  CHECK(smallest <= 49);
+  CHECK(ea::plane_numerator_filter_constant >= smallest.get_d());
+}
+
+TEST_CASE("the bounds of plane_crossing_values hold, and meet float's tolerance far from the origin", "[oracle]") {
+  // The claims: |X~ - X| <= bound for U, V, W and N = n . (a - o), on inputs chosen for
+  // cancellation (far origins, small and sliver triangles, rays aimed near an edge, float
+  // inputs); and for a triangle 2^6 .. 2^10 times smaller than its distance and a ray aimed well
+  // inside it, the bounds meet float's value tolerance (what makes the exact float method's hit
+  // path cheap; relative error about 43u m / e of U against 2^-32).
+  RandomDoubles random(14);
+  int met = 0, far_cases = 0;
+  for (int i = 0; i < 50000; ++i) {
+    const bool as_float = random.coin();
+    const auto input = [as_float](const V& v) {
+      return as_float ? V{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)} : v;
+    };
+    const double far = std::ldexp(1.0, random.integer(-20, 40));
+    const int size_exponent = random.integer(-12, 0);
+    const double size = far * std::ldexp(1.0, size_exponent);
+    const auto near = [&](const V& p) {
+      return input(V{p.x + random.uniform(-1, 1) * size, p.y + random.uniform(-1, 1) * size,
+                     p.z + random.uniform(-1, 1) * size});
+    };
+    const V a = input(V{random.uniform(-1, 1) * far, random.uniform(-1, 1) * far, random.uniform(-1, 1) * far});
+    const bool sliver = random.coin();
+    const V b = near(a);
+    const V c = !sliver ? near(a) : input(V{a.x + (b.x - a.x) * 0.5, a.y + (b.y - a.y) * 0.5 + size * 1e-9, a.z});
+    const V o = input(V{random.uniform(-1, 1) * far, random.uniform(-1, 1) * far, random.uniform(-1, 1) * far});
+    // d aimed at a point of the triangle's plane near (or on the line of) an edge
+    const double s = random.uniform(-0.1, 1.1), r = random.coin() ? random.uniform(-1e-6, 1e-6) : random.uniform(0, 1);
+    const V d = input(V{a.x + s * (b.x - a.x) + r * (c.x - a.x) - o.x, a.y + s * (b.y - a.y) + r * (c.y - a.y) - o.y,
+                        a.z + s * (b.z - a.z) + r * (c.z - a.z) - o.z});
+    const ea::PlaneCrossingValues values = ea::plane_crossing_values(o, d, a, b, c);
+    const Q3 A = sub(q(a), q(o)), B = sub(q(b), q(o)), C = sub(q(c), q(o));
+    const mpq_class exact_U = dotq(q(d), crossq(B, C)), exact_V = dotq(q(d), crossq(C, A)),
+                    exact_W = dotq(q(d), crossq(A, B)), exact_N = dotq(normalq(a, b, c), A);
+    const auto holds = [](const ea::BoundedValue& x, const mpq_class& exact) {
+      return std::isfinite(x.error_bound) && abs(rational(x.value) - exact) <= rational(x.error_bound);
+    };
+    REQUIRE(holds(values.U, exact_U));
+    REQUIRE(holds(values.V, exact_V));
+    REQUIRE(holds(values.W, exact_W));
+    REQUIRE(holds(values.N, exact_N));
+    if (!sliver && size_exponent >= -10 && size_exponent <= -6 && r > 0.1 && s > 0.1 && s + r < 0.9) {
+      ++far_cases;
+      met += ea::meets_tolerance(values.U.value, values.U.error_bound, 0x1p-30) &&
+             ea::meets_tolerance(values.N.value, values.N.error_bound, 0x1p-30);
+    }
+  }
+  INFO(met << " of " << far_cases << " interior hits of far small triangles met float's tolerance");
+  CHECK(far_cases > 500);
+  CHECK(met > 0.9 * far_cases);
+}
+
 TEST_CASE("value_of meets its relative tolerance", "[oracle]") {
   Inputs in(7, double_scales[1], false);
   const mpq_class tolerances[] = {mpq_class(1, 1 << 30), mpq_class(1) / (mpz_class(1) << 60)};

@@ -23,6 +23,12 @@ class Filtered {
   constexpr Filtered(double exact_value) noexcept  // NOLINT: implicit by design
       : value_(exact_value), error_(0.0) {}
 
+  // A value known to lie within error of the exact number it stands for, by a bound proven
+  // elsewhere (a semi-static filter's, predicates.hpp); error may be +inf (then nothing is decided).
+  [[nodiscard]] static constexpr Filtered with_error(double value, double error) noexcept {
+    return Filtered(value, error);
+  }
+
   [[nodiscard]] constexpr double value() const noexcept { return value_; }
   [[nodiscard]] constexpr double error() const noexcept { return error_; }
 

@@ -358,6 +358,26 @@ template <class C>
   return sign_of(polynomials::PlaneValueAt{}, n, D, o, d, t);
 }
 
+namespace detail {
+// The largest |component| of the vectors, for the semi-static filters' bounds (NaN in, NaN or a
+// component out: the filters' range tests then fail).
+[[nodiscard]] inline double largest_magnitude(const Vec3<double>& v) noexcept {
+  const double x = std::abs(v.x);
+  const double y = std::abs(v.y);
+  const double z = std::abs(v.z);
+  const double xy = x > y ? x : y;
+  return xy > z ? xy : z;
+}
+[[nodiscard]] inline double largest_magnitude(const Vec3<double>& A, const Vec3<double>& B,
+                                              const Vec3<double>& C) noexcept {
+  const double A_max = largest_magnitude(A);
+  const double B_max = largest_magnitude(B);
+  const double C_max = largest_magnitude(C);
+  const double AB_max = A_max > B_max ? A_max : B_max;
+  return AB_max > C_max ? AB_max : C_max;
+}
+}  // namespace detail
+
 // The three edge functions of the ray (o, d) against triangle abc:
 //   U = d . ((b - o) x (c - o)),  V = d . ((c - o) x (a - o)),  W = d . ((a - o) x (b - o)).
 // (As real numbers U + V + W = d . ((b - a) x (c - a)).) The signs u, v, w are exact; U, V, W
@@ -383,7 +403,7 @@ struct EdgeSigns {
 // tests/predicates_test.cpp ("the semi-static constant 43 covers the gamma_7 bound").
 inline constexpr double edge_filter_constant = 43;
 
-[[nodiscard]] inline EdgeSigns ray_triangle_edge_signs(const Vec3<double>& o, const Vec3<double>& d,
+[[gnu::always_inline]] [[nodiscard]] inline EdgeSigns ray_triangle_edge_signs(const Vec3<double>& o, const Vec3<double>& d,
                                                        const Vec3<double>& a, const Vec3<double>& b,
                                                        const Vec3<double>& c) noexcept {
   const Vec3<double> A = a - o;
@@ -394,49 +414,75 @@ inline constexpr double edge_filter_constant = 43;
   const double W = dot(B, P);
   const double V = -dot(C, P);
   const double U = dot(C, Q);
-  const auto max_abs = [](const Vec3<double>& v) {
-    const double x = std::abs(v.x);
-    const double y = std::abs(v.y);
-    const double z = std::abs(v.z);
-    const double xy = x > y ? x : y;
-    return xy > z ? xy : z;
-  };
-  const double d_max = max_abs(d);
-  const double A_max = max_abs(A);
-  const double B_max = max_abs(B);
-  const double C_max = max_abs(C);
-  const double AB_max = A_max > B_max ? A_max : B_max;
-  const double m = AB_max > C_max ? AB_max : C_max;
+  const double d_max = detail::largest_magnitude(d);
+  const double m = detail::largest_magnitude(A, B, C);
   const double d_m = d_max * m;
   const double d_m_m = d_m * m;
   // False for NaN too (every comparison with NaN is false).
   const bool in_range = d_m >= 0x1p-900 && d_m_m >= 0x1p-900 && d_m <= 0x1p1000 && d_m_m <= 0x1p1000;
   const double bound = in_range ? edge_filter_constant * 0x1p-53 * d_m_m : INFINITY;
-  EdgeSigns result{0, 0, 0, U, V, W, bound};
-  int decided = 0;
-  if (U > bound) {
-    result.u = 1, ++decided;
-  } else if (U < -bound) {
-    result.u = -1, ++decided;
-  } else {
-    result.u = ray_edge_sign(o, d, b, c);
-  }
-  if (V > bound) {
-    result.v = 1, ++decided;
-  } else if (V < -bound) {
-    result.v = -1, ++decided;
-  } else {
-    result.v = ray_edge_sign(o, d, c, a);
-  }
-  if (W > bound) {
-    result.w = 1, ++decided;
-  } else if (W < -bound) {
-    result.w = -1, ++decided;
-  } else {
-    result.w = ray_edge_sign(o, d, a, b);
-  }
+  // The certain signs without branches (random signs would mispredict), 0 where the bound does
+  // not decide; then the exact predicate for those only (rare off edges and vertices).
+  const auto certain_sign = [bound](double X) { return (X > bound) - (X < -bound); };
+  EdgeSigns result{certain_sign(U), certain_sign(V), certain_sign(W), U, V, W, bound};
+  const int decided = (result.u != 0) + (result.v != 0) + (result.w != 0);
+  if (result.u == 0) result.u = ray_edge_sign(o, d, b, c);
+  if (result.v == 0) result.v = ray_edge_sign(o, d, c, a);
+  if (result.w == 0) result.w = ray_edge_sign(o, d, a, b);
   detail::count_filtered(static_cast<std::uint64_t>(decided));
   return result;
+}
+
+// A double with a proven absolute error bound from a semi-static filter: |value - x| <=
+// error_bound for the exact x; error_bound = +inf when the filter's range conditions fail (then
+// value means nothing).
+struct BoundedValue {
+  double value;
+  double error_bound;
+};
+
+// The numerators of a plane crossing's t and barycentrics, for their values rather than their
+// signs: the edge functions as RayEdgeValue evaluates them, U = (c - b) . (d x B), V = (a - c) .
+// (d x C), W = (b - a) . (d x A) (with A = a - o, B = b - o, C = c - o; the same real numbers
+// as in ray_triangle_edge_signs), and the plane numerator N = n . (a - o) as A . ((a - c) x
+// (b - a)) (n = (b - a) x (c - a) = (a - c) x (b - a)). Far from the origin these keep an error
+// of the order of their own scale, where ray_triangle_edge_signs' forms cancel. With m, e, m_d
+// the largest components of |A~|, |B~|, |C~|, of the three edges and of |d|:
+//   |U~ - U|, |V~ - V|, |W~ - W| <= fl(fl(fl(m_d m) e) * 43u) when m_d m, m_d m e lie in [2^-900, 2^1000];
+//   |N~ - N| <= fl(fl(fl(e e) m) * 49u) when e e, e e m lie in [2^-900, 2^1000];
+// each bound +inf otherwise. Proof: docs/proofs/edge-filter.md#the-values-of-a-hit; the constant 49
+// is rederived by tests/predicates_test.cpp ("the semi-static constant 49 covers the gamma_8 bound").
+inline constexpr double plane_numerator_filter_constant = 49;
+
+struct PlaneCrossingValues {
+  BoundedValue U, V, W, N;
+};
+
+[[gnu::always_inline]] [[nodiscard]] inline PlaneCrossingValues plane_crossing_values(const Vec3<double>& o, const Vec3<double>& d,
+                                                               const Vec3<double>& a, const Vec3<double>& b,
+                                                               const Vec3<double>& c) noexcept {
+  const Vec3<double> A = a - o;
+  const Vec3<double> B = b - o;
+  const Vec3<double> C = c - o;
+  const Vec3<double> edge_bc = c - b;
+  const Vec3<double> edge_ca = a - c;
+  const Vec3<double> edge_ab = b - a;
+  const double m = detail::largest_magnitude(A, B, C);
+  const double e = detail::largest_magnitude(edge_bc, edge_ca, edge_ab);
+  const double d_m = detail::largest_magnitude(d) * m;
+  const double d_m_e = d_m * e;
+  const double e_e = e * e;
+  const double e_e_m = e_e * m;
+  // False for NaN too.
+  const auto in_range = [](double x) { return x >= 0x1p-900 && x <= 0x1p1000; };
+  const double edge_bound =
+      in_range(d_m) && in_range(d_m_e) ? edge_filter_constant * 0x1p-53 * d_m_e : INFINITY;
+  const double numerator_bound =
+      in_range(e_e) && in_range(e_e_m) ? plane_numerator_filter_constant * 0x1p-53 * e_e_m : INFINITY;
+  return {{dot(edge_bc, cross(d, B)), edge_bound},
+          {dot(edge_ca, cross(d, C)), edge_bound},
+          {dot(edge_ab, cross(d, A)), edge_bound},
+          {dot(A, cross(edge_ca, edge_ab)), numerator_bound}};
 }
 
 }  // namespace raykit::exact_arithmetic

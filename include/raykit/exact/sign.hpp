@@ -84,18 +84,27 @@ template <class Number, class Scalar>
   return {Number(static_cast<double>(v.x)), Number(static_cast<double>(v.y))};
 }
 
+// A filter stage: the polynomial evaluated with every input lifted to Number (Filtered or
+// FilteredDoubleDouble), every operation inlined into this one function (gnu::flatten): the
+// stages run on every test of the exact methods, and the generic Vec3 operations over these
+// number types are otherwise left as calls.
+template <class Number, class Polynomial, class... Inputs>
+[[gnu::flatten]] [[nodiscard]] Number filter_stage(const Polynomial& polynomial, const Inputs&... inputs) noexcept {
+  return polynomial(lift<Number>(inputs)...);
+}
+
 }  // namespace detail
 
 // sign_of's two filter stages alone: the sign when Filtered or FilteredDoubleDouble certifies it,
 // nothing otherwise (for predicates whose exact stage is not a plain polynomial evaluation).
 template <class Polynomial, class... Inputs>
 [[nodiscard]] std::optional<int> filtered_sign_of(const Polynomial& polynomial, const Inputs&... inputs) noexcept {
-  const Filtered approximate = polynomial(detail::lift<Filtered>(inputs)...);
+  const Filtered approximate = detail::filter_stage<Filtered>(polynomial, inputs...);
   if (const auto sign = approximate.certain_sign()) {
     detail::count_filtered();
     return sign;
   }
-  const FilteredDoubleDouble compensated = polynomial(detail::lift<FilteredDoubleDouble>(inputs)...);
+  const FilteredDoubleDouble compensated = detail::filter_stage<FilteredDoubleDouble>(polynomial, inputs...);
   if (const auto sign = compensated.certain_sign()) {
     detail::count_filtered();
     return sign;
@@ -149,13 +158,13 @@ template <class Polynomial, class... Inputs>
                                                  const Inputs&... inputs) noexcept {
   const double tolerance = relative_tolerance < 1 ? relative_tolerance : 1.0;
   if (tolerance >= 0x1p-50) {
-    const Filtered approximate = polynomial(detail::lift<Filtered>(inputs)...);
+    const Filtered approximate = detail::filter_stage<Filtered>(polynomial, inputs...);
     if (meets_tolerance(approximate.value(), approximate.error(), tolerance)) {
       detail::count_filtered();
       return {{approximate.value(), 0.0}, 0};
     }
   }
-  const FilteredDoubleDouble compensated = polynomial(detail::lift<FilteredDoubleDouble>(inputs)...);
+  const FilteredDoubleDouble compensated = detail::filter_stage<FilteredDoubleDouble>(polynomial, inputs...);
   if (meets_tolerance(compensated.value().hi, compensated.error(), tolerance)) {
     detail::count_filtered();
     return {compensated.value(), 0};

@@ -79,15 +79,26 @@ template <class T>
   return (u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0);
 }
 
+// sign(n·(a - o) - t n·d), n·d = U + V + W, at a bound t: from the semi-static filters' values
+// (exact_arithmetic::plane_crossing_values, combined in Filtered arithmetic, which keeps their
+// bounds) when they decide it, else exactly (plane_parameter_compare).
+[[nodiscard]] inline int plane_parameter_compare(const ExactInput& in, const exact_arithmetic::PlaneCrossingValues& values,
+                                                 double t) noexcept {
+  using exact_arithmetic::Filtered;
+  const auto bounded = [](const exact_arithmetic::BoundedValue& x) { return Filtered::with_error(x.value, x.error_bound); };
+  const Filtered difference = bounded(values.N) - Filtered(t) * (bounded(values.U) + bounded(values.V) + bounded(values.W));
+  if (const auto sign = difference.certain_sign()) return *sign;
+  return exact_arithmetic::plane_parameter_compare(in.a, in.b, in.c, in.o, in.d, t);
+}
+
 // t* in [tmin, tmax], given den_sign = sign(n·d) != 0: sign(t - t*) is
-// -den_sign sign(n·(a - o) - t n·d) (plane_parameter_compare), decided by the one range rule
+// -den_sign sign(n·(a - o) - t n·d), decided by the one range rule
 // (exact_arithmetic::locate_parameter). `sign` maps each exact sign to the sign used: the
 // identity for exact, the perturbed sign for exact_half_open.
 template <class Sign>
-[[nodiscard]] bool plane_parameter_in_range(const ExactInput& in, int den_sign, const Sign& sign) noexcept {
-  const auto compare = [&](double t) {
-    return -den_sign * sign(exact_arithmetic::plane_parameter_compare(in.a, in.b, in.c, in.o, in.d, t));
-  };
+[[nodiscard]] bool plane_parameter_in_range(const ExactInput& in, const exact_arithmetic::PlaneCrossingValues& values,
+                                            int den_sign, const Sign& sign) noexcept {
+  const auto compare = [&](double t) { return -den_sign * sign(plane_parameter_compare(in, values, t)); };
   return exact_arithmetic::locate_parameter(in.tmin, in.tmax, compare) !=
          exact_arithmetic::ParameterPosition::outside;
 }
@@ -145,6 +156,7 @@ struct CoplanarEntry {
 struct ExactDecision {
   TriangleRelation relation = TriangleRelation::miss;
   exact_arithmetic::EdgeSigns signs{};
+  exact_arithmetic::PlaneCrossingValues values{};  // of a plane crossing: U, V, W, n·(a - o), filtered
   CoplanarEntry coplanar{};
 };
 
@@ -160,7 +172,8 @@ struct ExactDecision {
   }
   const int den_sign = u + v + w > 0 ? 1 : -1;  // the common sign: n·d = U + V + W
   if (culled(cull, den_sign < 0)) return decision;
-  if (!plane_parameter_in_range(in, den_sign, [](int sign) { return sign; })) return decision;
+  decision.values = exact_arithmetic::plane_crossing_values(in.o, in.d, in.a, in.b, in.c);
+  if (!plane_parameter_in_range(in, decision.values, den_sign, [](int sign) { return sign; })) return decision;
   const int zeros = (u == 0) + (v == 0) + (w == 0);
   decision.relation = zeros == 0   ? TriangleRelation::interior
                       : zeros == 1 ? TriangleRelation::edge
@@ -171,31 +184,30 @@ struct ExactDecision {
 // t and barycentrics of a hit with n·d != 0 (exact and exact_half_open): t = n·(a - o) / (n·d),
 // b0 = U / (n·d), b1 = V / (n·d), b2 = W / (n·d), each within 1 ulp of its correctly rounded
 // value (rounded_quotient); an exactly zero edge function gives an exactly zero barycentric.
-// U, V, W are the semi-static filter's own double values when its bound meets value_tolerance
-// (meets_tolerance: only for float T, and only where U, V, W are not tiny against the filter's
-// scale max|d| m^2; proof: docs/proofs/exact-parameter.md#edge-filter-values), else
-// scaled_value_of; n·d = U + V + W (like signs: as accurate as they are). Proof: docs/proofs/triangle-exact.md#t-and-barycentrics
+// U, V, W and n·(a - o) are plane_crossing_values' doubles when their bounds meet
+// value_tolerance (meets_tolerance: for float T, wherever the values are not tiny against the
+// filters' scales), else scaled_value_of; n·d = U + V + W (like signs: as accurate as they are).
+// Proof: docs/proofs/triangle-exact.md#t-and-barycentrics
 template <class T>
-[[nodiscard]] TriangleHit<T> plane_crossing_hit(const ExactInput& in,
-                                                const exact_arithmetic::EdgeSigns& signs) noexcept {
+[[nodiscard]] TriangleHit<T> plane_crossing_hit(const ExactInput& in, const exact_arithmetic::EdgeSigns& signs,
+                                                const exact_arithmetic::PlaneCrossingValues& values) noexcept {
   namespace ea = exact_arithmetic;
   using ea::ScaledDoubleDouble;
   constexpr double tolerance = ea::value_tolerance<T>;
-  const auto filtered_suffices = [&](int sign, double filtered) {
-    return sign == 0 || ea::meets_tolerance(filtered, signs.error_bound, tolerance);
+  // The filter's value when its bound meets the tolerance, else the value to that tolerance.
+  const auto value = [&](const ea::BoundedValue& filtered, const auto& polynomial, const auto&... inputs) {
+    if (ea::meets_tolerance(filtered.value, filtered.error_bound, tolerance)) return ScaledDoubleDouble{{filtered.value, 0}, 0};
+    return ea::scaled_value_of(tolerance, polynomial, inputs...);
   };
-  const bool filtered_suffice = filtered_suffices(signs.u, signs.U) && filtered_suffices(signs.v, signs.V) &&
-                                filtered_suffices(signs.w, signs.W);
-  const auto edge_value = [&](int sign, double filtered, const Vec3<double>& p, const Vec3<double>& q) {
+  const auto edge_value = [&](int sign, const ea::BoundedValue& filtered, const Vec3<double>& p, const Vec3<double>& q) {
     if (sign == 0) return ScaledDoubleDouble{{0, 0}, 0};
-    if (filtered_suffice) return ScaledDoubleDouble{{filtered, 0}, 0};
-    return ea::scaled_value_of(tolerance, ea::polynomials::RayEdgeValue{}, in.o, in.d, p, q);
+    return value(filtered, ea::polynomials::RayEdgeValue{}, in.o, in.d, p, q);
   };
-  const ScaledDoubleDouble U = edge_value(signs.u, signs.U, in.b, in.c);
-  const ScaledDoubleDouble V = edge_value(signs.v, signs.V, in.c, in.a);
-  const ScaledDoubleDouble W = edge_value(signs.w, signs.W, in.a, in.b);
+  const ScaledDoubleDouble U = edge_value(signs.u, values.U, in.b, in.c);
+  const ScaledDoubleDouble V = edge_value(signs.v, values.V, in.c, in.a);
+  const ScaledDoubleDouble W = edge_value(signs.w, values.W, in.a, in.b);
   const ScaledDoubleDouble den = ea::like_signed_sum(U, V, W);
-  const ScaledDoubleDouble num = ea::scaled_value_of(tolerance, ea::polynomials::PlaneNumerator{}, in.a, in.b, in.c, in.o);
+  const ScaledDoubleDouble num = value(values.N, ea::polynomials::PlaneNumerator{}, in.a, in.b, in.c, in.o);
   return {ea::returned_parameter(ea::rounded_quotient<T>(num, den), static_cast<T>(in.tmin), static_cast<T>(in.tmax)),
           positive_zero(ea::rounded_quotient<T>(U, den)), positive_zero(ea::rounded_quotient<T>(V, den)),
           positive_zero(ea::rounded_quotient<T>(W, den))};
@@ -272,7 +284,7 @@ template <class T>
     case TriangleRelation::coplanar:
       return detail::coplanar_hit<T>(in, decision.coplanar);
     default:
-      return detail::plane_crossing_hit<T>(in, decision.signs);
+      return detail::plane_crossing_hit<T>(in, decision.signs, decision.values);
   }
 }
 

@@ -85,8 +85,9 @@ template <class T>
   if (w != u) return std::nullopt;
   if (detail::culled(cull, u < 0)) return std::nullopt;  // u = sign(n·d') = sign(n·d)
   const auto perturbed = [&in](int sign) { return detail::perturbed_parameter_sign(in, sign); };
-  if (!detail::plane_parameter_in_range(in, u, perturbed)) return std::nullopt;
-  return detail::plane_crossing_hit<T>(in, signs);
+  const auto values = exact_arithmetic::plane_crossing_values(in.o, in.d, in.a, in.b, in.c);
+  if (!detail::plane_parameter_in_range(in, values, u, perturbed)) return std::nullopt;
+  return detail::plane_crossing_hit<T>(in, signs, values);
 }
 
 }  // namespace raykit
