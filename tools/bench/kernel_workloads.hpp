@@ -4,6 +4,8 @@
 //
 // triangles  camera           workloads.hpp's bunny camera (about a third hit)
 //            edges            the same camera aimed at an edge midpoint of a bunny triangle
+//            near_edges       one ray per bunny triangle, aimed at its plane: half well inside, half
+//                             just outside an edge (every test crosses the plane in range)
 //            oracle_edge      families::triangle_edge: on or within rounding of an edge
 //            oracle_coplanar  families::triangle_coplanar: in or a few ulps off the plane
 //            oracle_grazing   families::triangle_parallel: parallel or nearly parallel rays
@@ -148,6 +150,7 @@ std::vector<NamedWorkload<TriangleCase<T>>> triangle_workloads(const ObjMesh& bu
   std::vector<NamedWorkload<TriangleCase<T>>> workloads;
   workloads.push_back({"camera", detail::as_cases(make_pairs<T>(bunny, Workload::camera, count, seed))});
   workloads.push_back({"edges", detail::as_cases(make_pairs<T>(bunny, Workload::edges, count, seed))});
+  workloads.push_back({"near_edges", detail::as_cases(make_pairs<T>(bunny, Workload::near_edges, count, seed))});
   workloads.push_back(detail::family_workload<T, TriangleCase<T>>(
       "oracle_edge", families::triangle_edge<T, Random>, count, seed));
   workloads.push_back(detail::family_workload<T, TriangleCase<T>>(

@@ -4,7 +4,11 @@
 //           triangle of the mesh (barycentrics uniform in [-0.25, 1]^2, so about a third of
 //           the tests hit), as the triangles of a BVH leaf see them;
 //   edges   the same camera, aimed at the midpoint of an edge: the case the exact methods'
-//           filters find hardest and that the fast methods get wrong.
+//           filters find hardest and that the fast methods get wrong;
+//   near_edges  the same camera, one ray per triangle in mesh order, aimed at a point of the
+//           triangle's plane: by a fair coin well inside (barycentrics >= 0.1) or just outside
+//           an edge (by 2^-12 of the triangle's size), so every test crosses the plane in range
+//           and half of them are hits, half misses decided at an edge.
 #pragma once
 
 #include <algorithm>
@@ -26,7 +30,7 @@ struct RayTrianglePair {
   raykit::Triangle<T> triangle;
 };
 
-enum class Workload { camera, edges };
+enum class Workload { camera, edges, near_edges };
 
 // The bunny from Debian's glmark2-data (tools/fetch-bench-data.sh puts it in the cache);
 // RAYKIT_BUNNY overrides the path.
@@ -65,7 +69,8 @@ std::vector<RayTrianglePair<T>> make_pairs(const ObjMesh& mesh, Workload workloa
   std::vector<RayTrianglePair<T>> pairs;
   pairs.reserve(count);
   while (pairs.size() < count) {
-    const auto& indices = mesh.triangles[pick(random)];
+    const std::size_t index = workload == Workload::near_edges ? pairs.size() % mesh.triangles.size() : pick(random);
+    const auto& indices = mesh.triangles[index];
     const raykit::Triangle<T> triangle{raykit::convert<T>(mesh.positions[indices[0]]),
                                        raykit::convert<T>(mesh.positions[indices[1]]),
                                        raykit::convert<T>(mesh.positions[indices[2]])};
@@ -77,8 +82,17 @@ std::vector<RayTrianglePair<T>> make_pairs(const ObjMesh& mesh, Workload workloa
     if (workload == Workload::camera) {
       const T u = static_cast<T>(barycentric(random)), v = static_cast<T>(barycentric(random));
       target = triangle.a + u * (triangle.b - triangle.a) + v * (triangle.c - triangle.a);
-    } else {
+    } else if (workload == Workload::edges) {
       target = triangle.a + T(0.5) * (triangle.b - triangle.a);
+    } else if (std::bernoulli_distribution(0.5)(random)) {
+      std::uniform_real_distribution<double> inside(0.1, 0.8);
+      const double u = inside(random), v = inside(random) * (0.9 - u) / 0.8;
+      target = triangle.a + static_cast<T>(u) * (triangle.b - triangle.a) + static_cast<T>(v) * (triangle.c - triangle.a);
+    } else {
+      // Just beyond edge ab, away from c: u along ab, v = -2^-12 (barycentric of c).
+      std::uniform_real_distribution<double> along(0.1, 0.9);
+      const double u = along(random), v = -0x1p-12;
+      target = triangle.a + static_cast<T>(u) * (triangle.b - triangle.a) + static_cast<T>(v) * (triangle.c - triangle.a);
     }
     pairs.push_back({raykit::Ray<T>{eye, target - eye}, triangle});
   }
