@@ -72,6 +72,7 @@ endif()
 # independent of raykit's expansion arithmetic. Nothing in include/ uses GMP.
 target_link_libraries(expansion_test PRIVATE gmpxx gmp)
 target_link_libraries(predicates_test PRIVATE gmpxx gmp)
+target_link_libraries(triangle_exact_test PRIVATE gmpxx gmp)
 target_link_libraries(exact_long_accumulator_test PRIVATE gmpxx gmp)
 target_link_libraries(exact_fan_sum_test PRIVATE gmpxx gmp)
 # The spawn_ray tests of planes and polygons decide sides with GMP rationals and ask the CGAL

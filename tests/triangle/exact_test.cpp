@@ -1,16 +1,22 @@
 // Tests for include/raykit/triangle/exact.hpp: classify, the exact method (and exact_half_open
-// where the two share a worked example), has_zero_area, t and barycentrics.
+// where the two share a worked example), has_zero_area, t and barycentrics, decide and finalize.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 #include <type_traits>
 
+#include "support/oracle_families.hpp"
+#include "support/oracle_suite.hpp"
+#include "support/rational.hpp"
 #include "triangle/triangle_cases.hpp"
 
 using namespace triangle_cases;
@@ -480,4 +486,68 @@ TEST_CASE("triangle: exact t when the edge-function filter overflows", "[special
     }
   });
   CHECK(raykit::classify(ray, tri) == TriangleRelation::interior);
+}
+
+TEMPLATE_TEST_CASE("triangle: decide and finalize are intersect(exact) in two stages, t* inside the enclosure",
+                   "[special]", float, double) {
+  // Over the oracle families (generic, edges, vertices, coplanar, parallel, bounds) and with
+  // culling: decide gives a candidate iff intersect gives a hit, finalize gives that hit bit for
+  // bit, and the exact t* = n.(a - o) / n.d (GMP) and the returned t lie in [t_lower, t_upper] within
+  // [tmin, tmax]. For the generic family in float most enclosures are a few ulp wide.
+  using T = TestType;
+  namespace families = raykit_test::families;
+  using raykit_test::rational;
+  using Random = raykit_test::Random;
+  using Family = families::TriangleCase<T> (*)(Random&);
+  const std::array<Family, 6> family_list{families::triangle_generic<T, Random>, families::triangle_edge<T, Random>,
+                                          families::triangle_vertex<T, Random>, families::triangle_coplanar<T, Random>,
+                                          families::triangle_parallel<T, Random>, families::triangle_bounds<T, Random>};
+  const auto q3 = [](const Vec3<T>& v) { return std::array<mpq_class, 3>{rational(v.x), rational(v.y), rational(v.z)}; };
+  const auto sub = [](const std::array<mpq_class, 3>& x, const std::array<mpq_class, 3>& y) {
+    return std::array<mpq_class, 3>{x[0] - y[0], x[1] - y[1], x[2] - y[2]};
+  };
+  const auto cross = [](const std::array<mpq_class, 3>& x, const std::array<mpq_class, 3>& y) {
+    return std::array<mpq_class, 3>{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  };
+  const auto dot = [](const std::array<mpq_class, 3>& x, const std::array<mpq_class, 3>& y) {
+    return mpq_class(x[0] * y[0] + x[1] * y[1] + x[2] * y[2]);
+  };
+  const auto bits = [](const TriangleHit<T>& hit) { return std::array<T, 4>{hit.t, hit.b0, hit.b1, hit.b2}; };
+  const auto same_bits = [](T x, T y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  int candidates = 0, narrow = 0, generic_crossings = 0;
+  for (std::size_t family = 0; family < family_list.size(); ++family) {
+    for (std::uint64_t index = 0; index < 6000; ++index) {
+      Random random(14, family, index);
+      const families::TriangleCase<T> c = family_list[family](random);
+      const Cull cull = index % 3 == 0 ? Cull::back : (index % 3 == 1 ? Cull::front : Cull::none);
+      const std::optional<TriangleHit<T>> hit = intersect(c.ray, c.tri, raykit::exact, cull);
+      const std::optional<raykit::ExactCandidate<T>> candidate = decide(c.ray, c.tri, raykit::exact, cull);
+      REQUIRE(candidate.has_value() == hit.has_value());
+      if (!candidate) continue;
+      ++candidates;
+      const TriangleHit<T> finalized = finalize(c.ray, c.tri, *candidate);
+      for (int k = 0; k < 4; ++k) REQUIRE(same_bits(bits(finalized)[k], bits(*hit)[k]));
+      REQUIRE(c.ray.tmin <= candidate->t_lower);
+      REQUIRE(candidate->t_lower <= hit->t);
+      REQUIRE(hit->t <= candidate->t_upper);
+      REQUIRE(candidate->t_upper <= c.ray.tmax);
+      const auto n = cross(sub(q3(c.tri.b), q3(c.tri.a)), sub(q3(c.tri.c), q3(c.tri.a)));
+      const mpq_class n_dot_d = dot(n, q3(c.ray.dir));
+      if (n_dot_d == 0) continue;  // coplanar: t is not a plane crossing
+      const mpq_class exact_t = dot(n, sub(q3(c.tri.a), q3(c.ray.origin))) / n_dot_d;
+      INFO("family " << family << " case " << index);
+      REQUIRE((candidate->t_lower == -INFINITY || rational(candidate->t_lower) <= exact_t));
+      REQUIRE((candidate->t_upper == INFINITY || exact_t <= rational(candidate->t_upper)));
+      if (family == 0) {
+        ++generic_crossings;
+        narrow += std::isfinite(candidate->t_upper) &&
+                  std::nextafter(std::nextafter(std::nextafter(std::nextafter(candidate->t_lower, T(INFINITY)), T(INFINITY)),
+                                                T(INFINITY)), T(INFINITY)) >= candidate->t_upper;
+      }
+    }
+  }
+  INFO(candidates << " candidates; " << narrow << " of " << generic_crossings
+                  << " generic crossings enclosed within 4 ulp");
+  CHECK(candidates > 5000);
+  if (std::is_same_v<T, float>) CHECK(narrow > generic_crossings / 2);
 }

@@ -2,6 +2,9 @@
 //
 //   classify(ray, tri)                        where the ray first meets the closed triangle
 //   intersect(ray, tri, raykit::exact [, cull])   a hit iff CGAL's exact do_intersect says so
+//   decide(ray, tri, raykit::exact [, cull]), finalize(ray, tri, candidate)
+//                                             the same in two stages: the decision with an
+//                                             enclosure of t, then the hit's t and barycentrics
 //   has_zero_area(tri)                        zero area, decided exactly
 //
 // Every decision is the exact sign of a polynomial in the input coordinates (exact/predicates.hpp:
@@ -13,9 +16,11 @@
 // Proofs: docs/proofs/triangle-exact.md.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 
 #include "raykit/coplanar.hpp"
@@ -256,7 +261,82 @@ template <class T>
           positive_zero(weights[1]), positive_zero(weights[2])};
 }
 
+// The enclosure [lower, upper] of a plane crossing's exact t* = N / (U + V + W) from the filtered
+// values and their bounds, widened outward to T and by one more ulp on each side (so that it also
+// holds the t that plane_crossing_hit returns, which is within 1 ulp of RN(t*)), clamped into
+// [tmin, tmax] (which holds t*); [tmin, tmax] itself when the bounds give none.
+// Proof: docs/proofs/triangle-exact.md#two-stages
+template <class T>
+[[nodiscard]] std::array<T, 2> parameter_enclosure(const ExactInput& in, const exact_arithmetic::PlaneCrossingValues& values) noexcept {
+  using exact_arithmetic::Filtered;
+  const T tmin = static_cast<T>(in.tmin), tmax = static_cast<T>(in.tmax);
+  const auto bounded = [](const exact_arithmetic::BoundedValue& x) { return Filtered::with_error(x.value, x.error_bound); };
+  Filtered numerator = bounded(values.N);
+  Filtered denominator = bounded(values.U) + bounded(values.V) + bounded(values.W);
+  if (denominator.value() < 0) numerator = -numerator, denominator = -denominator;
+  const double N = numerator.value(), eN = numerator.error(), D = denominator.value(), eD = denominator.error();
+  if (!(std::isfinite(N) && std::isfinite(eN) && std::isfinite(D) && std::isfinite(eD) && D - eD > 0)) return {tmin, tmax};
+  // The extreme quotients of N in [N - eN, N + eN] over D in [D - eD, D + eD] (D - eD > 0), each
+  // computed with at most three roundings (relative 3u each way) and so moved outward by 8u
+  // relative plus the smallest subnormal.
+  const double low_numerator = N - eN, high_numerator = N + eN;
+  const double low = low_numerator / (low_numerator >= 0 ? D + eD : D - eD);
+  const double high = high_numerator / (high_numerator >= 0 ? D - eD : D + eD);
+  constexpr double margin = 8 * 0x1p-53;
+  const double lower = low - std::abs(low) * margin - 0x1p-1074, upper = high + std::abs(high) * margin + 0x1p-1074;
+  constexpr T infinity = std::numeric_limits<T>::infinity();
+  T lower_t = static_cast<T>(lower), upper_t = static_cast<T>(upper);
+  if (static_cast<double>(lower_t) > lower) lower_t = std::nextafter(lower_t, -infinity);
+  if (static_cast<double>(upper_t) < upper) upper_t = std::nextafter(upper_t, infinity);
+  lower_t = std::nextafter(lower_t, -infinity);
+  upper_t = std::nextafter(upper_t, infinity);
+  return {std::max(lower_t, tmin), std::min(upper_t, tmax)};
+}
+
 }  // namespace detail
+
+// A hit of the exact method, decided but not yet constructed: its exact t* and the t that
+// finalize returns both lie in [t_lower, t_upper], a part of [tmin, tmax] (for float inputs
+// away from edges typically a few ulp wide; the whole range when the filters give no bound, and
+// for a coplanar ray). The decision is the one intersect(..., exact) makes. For a traversal of
+// one's own BVH: shrink tmax to t_upper, drop candidates whose t_lower is beyond it, and
+// construct only the nearest (finalize; compare_exact_hits orders two final hits exactly), as
+// Embree defers its finalize and pbrt bounds the error of t.
+template <class T>
+struct ExactCandidate {
+  T t_lower, t_upper;
+  detail::ExactDecision decision;  // what finalize constructs from
+};
+
+// The decision of intersect(ray, tri, exact, cull) with an enclosure of t: a candidate iff
+// intersect would return a hit.
+template <class T>
+[[nodiscard]] std::optional<ExactCandidate<T>> decide(const Ray<T>& ray, const Triangle<T>& tri, exact_t,
+                                                      Cull cull = Cull::none) noexcept {
+  if (!detail::exactly_testable(ray, tri)) return std::nullopt;
+  const detail::ExactInput in = detail::widen_exactly(ray, tri);
+  const detail::ExactDecision decision = detail::decide_exact(in, cull);
+  switch (decision.relation) {
+    case TriangleRelation::miss:
+      return std::nullopt;
+    case TriangleRelation::coplanar:
+      return ExactCandidate<T>{ray.tmin, ray.tmax, decision};
+    default: {
+      const std::array<T, 2> enclosure = detail::parameter_enclosure<T>(in, decision.values);
+      return ExactCandidate<T>{enclosure[0], enclosure[1], decision};
+    }
+  }
+}
+
+// The hit intersect(ray, tri, exact) returns, bit for bit, for a candidate decide gave for the
+// same ray and triangle.
+template <class T>
+[[nodiscard]] TriangleHit<T> finalize(const Ray<T>& ray, const Triangle<T>& tri,
+                                      const ExactCandidate<T>& candidate) noexcept {
+  const detail::ExactInput in = detail::widen_exactly(ray, tri);
+  if (candidate.decision.relation == TriangleRelation::coplanar) return detail::coplanar_hit<T>(in, candidate.decision.coplanar);
+  return detail::plane_crossing_hit<T>(in, candidate.decision.signs, candidate.decision.values);
+}
 
 // Where the ray first meets the triangle within [tmin, tmax], decided exactly (TriangleRelation).
 // No culling.
