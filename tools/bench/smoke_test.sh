@@ -36,6 +36,6 @@ grep -q "broken.json" "$work/broken.err" || fail "report.py's error does not nam
 
 "$fallback" 300 >"$work/fallback.md"
 rows=$(grep -c '^| [a-z]* | [^|]* | \(float\|double\) | exact' "$work/fallback.md" || true)
-[ "$rows" = 46 ] || fail "raykit-fallback-rate printed $rows rows, expected 46"
+[ "$rows" = 50 ] || fail "raykit-fallback-rate printed $rows rows, expected 50"
 if "$fallback" 12x >/dev/null 2>&1; then fail "raykit-fallback-rate accepted '12x'"; fi
 echo "smoke_test: ok"
