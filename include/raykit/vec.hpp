@@ -90,13 +90,15 @@ template <class T>
 [[nodiscard]] Vec3<T> abs(const Vec3<T>& v) noexcept {
   return {std::abs(v.x), std::abs(v.y), std::abs(v.z)};
 }
+// is_finite and is_zero: & rather than &&, three comparisons and no branch.
 template <class T>
 [[nodiscard]] bool is_finite(const Vec3<T>& v) noexcept {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  const bool x = std::isfinite(v.x), y = std::isfinite(v.y), z = std::isfinite(v.z);
+  return x & y & z;
 }
 template <class T>
 [[nodiscard]] constexpr bool is_zero(const Vec3<T>& v) noexcept {
-  return v.x == 0 && v.y == 0 && v.z == 0;
+  return (v.x == 0) & (v.y == 0) & (v.z == 0);
 }
 
 // Index of the component of largest magnitude (ties go to the lower axis, so the choice is
@@ -106,8 +108,11 @@ template <class T>
   const T ax = v.x < 0 ? -v.x : v.x;
   const T ay = v.y < 0 ? -v.y : v.y;
   const T az = v.z < 0 ? -v.z : v.z;
-  if (ax >= ay && ax >= az) return 0;
-  return ay >= az ? 1 : 2;
+  // Arithmetic on the comparisons, not branches: a camera's rays change dominant axis from one
+  // ray to the next, which a branch would mispredict.
+  const bool x_dominant = (ax >= ay) & (ax >= az);
+  const bool z_over_y = !(ay >= az);
+  return static_cast<std::size_t>(!x_dominant) + static_cast<std::size_t>(!x_dominant & z_over_y);
 }
 
 // x + 0: turns -0.0 into +0.0 and leaves every other value, NaN included, as it is. Hits are

@@ -33,30 +33,30 @@ template <class T>
   const Vec3<T> e1 = tri.b - tri.a;
   const Vec3<T> e2 = tri.c - tri.a;
   const Vec3<T> pvec = cross(ray.dir, e2);
-  T det = dot(e1, pvec);  // = -dot(dir, e1 x e2): positive on the front face
+  const T det = dot(e1, pvec);  // = -dot(dir, e1 x e2): positive on the front face
   if (det == 0 || !std::isfinite(det)) return std::nullopt;
   if (detail::culled(cull, det > 0)) return std::nullopt;
+  // The numerators times sign(det) and |det|: the closed tests 0 <= u, 0 <= v, u + v <= 1 then
+  // read as comparisons of the numerators with |det|. A product with +-1 is exact (the same
+  // bits as a negation), so this is the same test as dividing first, and it has no branch on
+  // the facing, which a camera's rays see at random.
+  const T sign = std::copysign(T(1), det);
+  const T abs_det = std::abs(det);
   const Vec3<T> tvec = ray.origin - tri.a;
-  T u_num = dot(tvec, pvec);
+  const T u_num = sign * dot(tvec, pvec);
   const Vec3<T> qvec = cross(tvec, e1);
-  T v_num = dot(ray.dir, qvec);
-  T t_num = dot(e2, qvec);
-  // Make det positive so the closed tests 0 <= u, 0 <= v, u + v <= 1 read as comparisons of the
-  // numerators with det (negation is exact, so this is the same test as dividing first).
-  if (det < 0) {
-    det = -det;
-    u_num = -u_num;
-    v_num = -v_num;
-    t_num = -t_num;
-  }
-  if (!(u_num >= 0 && v_num >= 0 && u_num + v_num <= det)) return std::nullopt;
-  // Deferred range filter: a miss out of range costs no division; in_range() on the returned t
-  // decides.
-  if (t_num < det * ray.tmin || t_num > det * ray.tmax) return std::nullopt;
-  const T t = t_num / det;
+  const T v_num = sign * dot(ray.dir, qvec);
+  const T t_num = sign * dot(e2, qvec);
+  // The inside test and the deferred range filter (a miss out of range costs no division) as
+  // one branch: & rather than && evaluates every comparison, so the one unpredictable outcome,
+  // hit or miss, is one branch. The filter also rejects a NaN t_num, which in_range() would.
+  const bool inside = (u_num >= 0) & (v_num >= 0) & (u_num + v_num <= abs_det);
+  const bool in_filter = (t_num >= abs_det * ray.tmin) & (t_num <= abs_det * ray.tmax);
+  if (!(inside & in_filter)) return std::nullopt;
+  const T t = t_num / abs_det;
   if (!in_range(ray, t)) return std::nullopt;
-  const T u = u_num / det;
-  const T v = v_num / det;
+  const T u = u_num / abs_det;
+  const T v = v_num / abs_det;
   return detail::valid_hit(ray, tri,
                            std::make_optional(TriangleHit<T>{positive_zero(t), positive_zero(1 - u - v),
                                                              positive_zero(u), positive_zero(v)}));

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <optional>
-#include <utility>
 
 #include "raykit/ray.hpp"
 #include "raykit/vec.hpp"
@@ -30,9 +29,10 @@ enum class Cull { none, back, front };
 
 namespace detail {
 
+// & and | rather than && and ||: every comparison is evaluated, with no branch to mispredict.
 template <class T>
 [[nodiscard]] constexpr bool lexicographically_less(const Vec3<T>& u, const Vec3<T>& v) noexcept {
-  return u.x < v.x || (u.x == v.x && (u.y < v.y || (u.y == v.y && u.z < v.z)));
+  return (u.x < v.x) | ((u.x == v.x) & ((u.y < v.y) | ((u.y == v.y) & (u.z < v.z))));
 }
 
 // The one degenerate-triangle rejection of the three fast methods: finite vertices and a nonzero
@@ -42,13 +42,23 @@ template <class T>
 template <class T>
 [[nodiscard]] bool is_hittable(const Triangle<T>& tri) noexcept {
   if (!is_finite(tri.a) || !is_finite(tri.b) || !is_finite(tri.c)) return false;
-  const Vec3<T>* p = &tri.a;
-  const Vec3<T>* q = &tri.b;
-  const Vec3<T>* r = &tri.c;
-  if (lexicographically_less(*q, *p)) std::swap(p, q);
-  if (lexicographically_less(*r, *q)) std::swap(q, r);
-  if (lexicographically_less(*q, *p)) std::swap(p, q);
-  return !is_zero(cross(*q - *p, *r - *p));
+  // Only the first vertex of the order matters: swapping the other two negates every component
+  // exactly (fl(x - y) == -fl(y - x)), and so does negating one edge. So the normals from the
+  // three possible first vertices, written with the edges ab = b - a, ac = c - a, bc = c - b,
+  // are cross(ab, ac), cross(bc, ab), cross(ac, bc) up to exact negations; the minimum picks
+  // one. All three are computed and selected without a branch (a mesh's vertex order is
+  // arbitrary, a branch on it is mispredicted half the time). Vertices tied lexicographically
+  // differ at most in the signs of zero components, which turn no component zero or nonzero.
+  const Vec3<T> ab = tri.b - tri.a, ac = tri.c - tri.a, bc = tri.c - tri.b;
+  const bool b_before_a = lexicographically_less(tri.b, tri.a);
+  const bool c_before_a = lexicographically_less(tri.c, tri.a);
+  const bool c_before_b = lexicographically_less(tri.c, tri.b);
+  const bool a_first = !b_before_a & !c_before_a;
+  const bool b_first = b_before_a & !c_before_b;
+  const bool c_first = !a_first & !b_first;
+  const bool from_a = !is_zero(cross(ab, ac)), from_b = !is_zero(cross(bc, ab)),
+             from_c = !is_zero(cross(ac, bc));
+  return (a_first & from_a) | (b_first & from_b) | (c_first & from_c);
 }
 
 // Culling by the sign of a method's determinant (det > 0: front face, see Cull).

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
-#include <utility>
 
 #include "raykit/methods.hpp"
 #include "raykit/ray.hpp"
@@ -46,6 +45,16 @@ struct wider<double> {
 template <class T>
 using wider_t = typename wider<T>::type;
 
+// The closed triangle's rejection: some edge function negative and some positive. The
+// comparisons are combined with | and &, not || and &&: one branch, on hit or miss, instead of a
+// chain of branches that each depend on the triangle.
+template <class Wide>
+[[nodiscard]] bool mixed_signs(Wide U, Wide V, Wide W) noexcept {
+  const bool negative = (U < 0) | (V < 0) | (W < 0);
+  const bool positive = (U > 0) | (V > 0) | (W > 0);
+  return negative & positive;
+}
+
 // The part after the edge functions, in the type Wide they were computed in (T, or wider_t<T>
 // after the zero fallback). Az, Bz, Cz are the scaled z coordinates (in T).
 template <class T, class Wide>
@@ -56,7 +65,7 @@ template <class T, class Wide>
   // ray through an edge or vertex) is accepted whatever the other signs. Two triangles sharing
   // an edge compute that edge's function from bit-identical sheared vertices with the operands
   // swapped, i.e. exactly negated values: they can never both see the ray outside it.
-  if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0)) return std::nullopt;
+  if (mixed_signs(U, V, W)) return std::nullopt;
   // Same-signed terms cannot cancel, so det == 0 only when U = V = W = 0: a ray in the plane
   // (coplanar) misses. An overflowed det would turn every ratio below into 0 or NaN: miss.
   // Summed as U + (V + W), and T below likewise: the reversal (a, c, b) maps U, V, W to
@@ -68,20 +77,22 @@ template <class T, class Wide>
   if (culled(cull, det > 0)) return std::nullopt;
   Wide T_scaled =
       U * static_cast<Wide>(Az) + (V * static_cast<Wide>(Bz) + W * static_cast<Wide>(Cz));
-  // Make det positive (negation is exact) so that the ratios below keep their signs and the
-  // range filter reads as plain comparisons.
-  if (det < 0) {
-    det = -det;
-    T_scaled = -T_scaled;
-    U = -U;
-    V = -V;
-    W = -W;
-  }
+  // Make det positive so that the ratios below keep their signs and the range filter reads as
+  // plain comparisons: a product with sign(det) = +-1 is exact (the bits of a negation) and
+  // costs no branch on the facing.
+  const Wide sign = std::copysign(Wide(1), det);
+  det *= sign;
+  T_scaled *= sign;
+  U *= sign;
+  V *= sign;
+  W *= sign;
   // Deferred division (paper, section 3): compare the scaled distance T with det*tmin and
-  // det*tmax, so a miss out of range costs no division. This early-out is only a filter; the
-  // returned t must still pass in_range() below.
-  if (T_scaled < det * static_cast<Wide>(ray.tmin) || T_scaled > det * static_cast<Wide>(ray.tmax))
-    return std::nullopt;
+  // det*tmax, so a miss out of range costs no division. This early-out is only a filter (it
+  // also drops a NaN T_scaled, which in_range() would); the returned t must still pass
+  // in_range() below.
+  const bool in_filter =
+      (T_scaled >= det * static_cast<Wide>(ray.tmin)) & (T_scaled <= det * static_cast<Wide>(ray.tmax));
+  if (!in_filter) return std::nullopt;
   const T t = static_cast<T>(T_scaled / det);
   if (!in_range(ray, t)) return std::nullopt;
   // U is the weight of a (twice the area of the sheared triangle o b c), V of b, W of c.
@@ -101,11 +112,18 @@ struct WatertightShear {
 
 template <class T>
 [[nodiscard]] WatertightShear<T> watertight_shear(const Vec3<T>& d) noexcept {
+  const std::array<T, 3> dir{d.x, d.y, d.z};  // indexed loads, see watertight_sheared
   const std::size_t kz = dominant_axis(d);  // largest |d| component: the shear never divides by 0
-  std::size_t kx = (kz + 1) % 3;
-  std::size_t ky = (kx + 1) % 3;
-  if (d[kz] < 0) std::swap(kx, ky);  // a mirror (dir[kz] < 0) would flip the winding: undo it
-  return {kx, ky, kz, d[kx] / d[kz], d[ky] / d[kz], T(1) / d[kz]};
+  // kx, ky = kz + 1, kz + 2 (mod 3), swapped when dir[kz] < 0: a mirror would flip the winding.
+  // Index arithmetic rather than a branch, as rays change axis and sign from one to the next.
+  const std::size_t mirrored = dir[kz] < 0;
+  const std::size_t kx = (kz + 1 + mirrored) % 3;
+  const std::size_t ky = (kz + 2 - mirrored) % 3;
+  // One division: Sx = dir[kx] * Sz rounds differently from the paper's dir[kx] / dir[kz] (and
+  // Sy likewise), which costs no watertightness: that needs only that every triangle tested
+  // against the ray is sheared by the same Sx, Sy, Sz.
+  const T Sz = T(1) / dir[kz];
+  return {kx, ky, kz, dir[kx] * Sz, dir[ky] * Sz, Sz};
 }
 
 // The per-triangle part, for a shear computed from ray.dir.
@@ -128,8 +146,14 @@ template <class T>
   const T U = Cx * By - Cy * Bx;
   const T V = Ax * Cy - Ay * Cx;
   const T W = Bx * Ay - By * Ax;
+  // Mixed signs reject before the zero test. A nonzero edge function has the sign of the exact
+  // 2x2 determinant of the rounded sheared coordinates (rounding is monotone), so the decision
+  // keeps the rule watertightness rests on: every sign it uses is the true sign or zero. For
+  // float the wider recomputation is exact and would see the same mixed signs; for double it
+  // could round one of them to zero.
+  if (mixed_signs(U, V, W)) return std::nullopt;
   const T Az = Sz * A[kz], Bz = Sz * B[kz], Cz = Sz * C[kz];
-  if (U == 0 || V == 0 || W == 0) {
+  if ((U == 0) | (V == 0) | (W == 0)) {
     // A zero may be the rounding of a tiny nonzero determinant (the products rounded to the
     // same value, or underflowed); recompute all three wider so the signs used together come
     // from one precision. A nonzero result in either precision has the true sign of the
