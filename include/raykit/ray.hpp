@@ -29,9 +29,10 @@ struct Ray {
 };
 
 // Every routine starts with this test, so an invalid ray is a miss everywhere.
-// (tmin <= tmax is false for a NaN bound, so NaN bounds are rejected here too.)
+// (tmin <= tmax is false for a NaN bound, so NaN bounds are rejected here too.) Forced inline:
+// the fast triangle methods call it on their hit path (see detail::valid_hit).
 template <class T>
-[[nodiscard]] bool is_valid(const Ray<T>& ray) noexcept {
+[[gnu::always_inline]] [[nodiscard]] inline bool is_valid(const Ray<T>& ray) noexcept {
   return is_finite(ray.origin) && is_finite(ray.dir) && !is_zero(ray.dir) && ray.tmin <= ray.tmax;
 }
 

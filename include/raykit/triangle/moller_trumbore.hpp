@@ -48,11 +48,10 @@ template <class T>
   const T v_num = sign * dot(ray.dir, qvec);
   const T t_num = sign * dot(e2, qvec);
   // The inside test and the deferred range filter (a miss out of range costs no division) as
-  // one branch: & rather than && evaluates every comparison, so the one unpredictable outcome,
-  // hit or miss, is one branch. The filter also rejects a NaN t_num, which in_range() would.
-  const bool inside = (u_num >= 0) & (v_num >= 0) & (u_num + v_num <= abs_det);
-  const bool in_filter = (t_num >= abs_det * ray.tmin) & (t_num <= abs_det * ray.tmax);
-  if (!(inside & in_filter)) return std::nullopt;
+  // one branch. The filter also rejects a NaN t_num, which in_range() would.
+  if (!detail::all_true(u_num >= 0, v_num >= 0, u_num + v_num <= abs_det, t_num >= abs_det * ray.tmin,
+                        t_num <= abs_det * ray.tmax))
+    return std::nullopt;
   const T t = t_num / abs_det;
   if (!in_range(ray, t)) return std::nullopt;
   const T u = u_num / abs_det;

@@ -45,14 +45,13 @@ struct wider<double> {
 template <class T>
 using wider_t = typename wider<T>::type;
 
-// The closed triangle's rejection: some edge function negative and some positive. The
-// comparisons are combined with | and &, not || and &&: one branch, on hit or miss, instead of a
-// chain of branches that each depend on the triangle.
+// The closed triangle's rejection: some edge function negative and some positive, decided with
+// one branch (| rather than ||, and all_true).
 template <class Wide>
 [[nodiscard]] bool mixed_signs(Wide U, Wide V, Wide W) noexcept {
   const bool negative = (U < 0) | (V < 0) | (W < 0);
   const bool positive = (U > 0) | (V > 0) | (W > 0);
-  return negative & positive;
+  return all_true(negative, positive);
 }
 
 // The part after the edge functions, in the type Wide they were computed in (T, or wider_t<T>
@@ -90,9 +89,8 @@ template <class T, class Wide>
   // det*tmax, so a miss out of range costs no division. This early-out is only a filter (it
   // also drops a NaN T_scaled, which in_range() would); the returned t must still pass
   // in_range() below.
-  const bool in_filter =
-      (T_scaled >= det * static_cast<Wide>(ray.tmin)) & (T_scaled <= det * static_cast<Wide>(ray.tmax));
-  if (!in_filter) return std::nullopt;
+  if (!all_true(T_scaled >= det * static_cast<Wide>(ray.tmin), T_scaled <= det * static_cast<Wide>(ray.tmax)))
+    return std::nullopt;
   const T t = static_cast<T>(T_scaled / det);
   if (!in_range(ray, t)) return std::nullopt;
   // U is the weight of a (twice the area of the sheared triangle o b c), V of b, W of c.
@@ -126,9 +124,27 @@ template <class T>
   return {kx, ky, kz, dir[kx] * Sz, dir[ky] * Sz, Sz};
 }
 
-// The per-triangle part, for a shear computed from ray.dir.
+// The edge functions recomputed in wider_t<T>, after one of them came out exactly zero. A zero
+// may be the rounding of a tiny nonzero determinant (the products rounded to the same value, or
+// underflowed); all three are recomputed so the signs used together come from one precision. A
+// nonzero result in either precision has the true sign of the determinant of the rounded
+// sheared coordinates (rounding is monotone), and a zero is accepted as on the edge, so a
+// neighbour that did not fall back still agrees. Kept out of line (rare): the common path
+// stays small enough to inline into a traversal.
 template <class T>
-[[nodiscard]] std::optional<TriangleHit<T>> watertight_sheared(const Ray<T>& ray, const WatertightShear<T>& shear,
+[[gnu::noinline]] [[nodiscard]] std::optional<TriangleHit<T>> watertight_wide(
+    const Ray<T>& ray, Cull cull, const std::array<T, 6>& sheared, T Az, T Bz, T Cz) noexcept {
+  using Wide = wider_t<T>;
+  const Wide Ax = sheared[0], Ay = sheared[1], Bx = sheared[2], By = sheared[3], Cx = sheared[4],
+             Cy = sheared[5];
+  return watertight_finish<T, Wide>(ray, cull, Cx * By - Cy * Bx, Ax * Cy - Ay * Cx, Bx * Ay - By * Ax, Az, Bz,
+                                    Cz);
+}
+
+// The per-triangle part, for a shear computed from ray.dir. Forced inline (the fast path is
+// short; see detail::valid_hit for what a call costs).
+template <class T>
+[[gnu::always_inline]] [[nodiscard]] inline std::optional<TriangleHit<T>> watertight_sheared(const Ray<T>& ray, const WatertightShear<T>& shear,
                                                                const Triangle<T>& tri, Cull cull) noexcept {
   const std::size_t kx = shear.kx, ky = shear.ky, kz = shear.kz;
   const T Sx = shear.Sx, Sy = shear.Sy, Sz = shear.Sz;
@@ -153,18 +169,8 @@ template <class T>
   // could round one of them to zero.
   if (mixed_signs(U, V, W)) return std::nullopt;
   const T Az = Sz * A[kz], Bz = Sz * B[kz], Cz = Sz * C[kz];
-  if ((U == 0) | (V == 0) | (W == 0)) {
-    // A zero may be the rounding of a tiny nonzero determinant (the products rounded to the
-    // same value, or underflowed); recompute all three wider so the signs used together come
-    // from one precision. A nonzero result in either precision has the true sign of the
-    // determinant of the rounded sheared coordinates (rounding is monotone), and a zero is
-    // accepted as on the edge, so a neighbour that did not fall back still agrees.
-    using Wide = wider_t<T>;
-    const Wide wAx = Ax, wAy = Ay, wBx = Bx, wBy = By, wCx = Cx, wCy = Cy;
-    return valid_hit(ray, tri,
-                     watertight_finish<T, Wide>(ray, cull, wCx * wBy - wCy * wBx, wAx * wCy - wAy * wCx,
-                                                wBx * wAy - wBy * wAx, Az, Bz, Cz));
-  }
+  if ((U == 0) | (V == 0) | (W == 0))
+    return valid_hit(ray, tri, watertight_wide<T>(ray, cull, {Ax, Ay, Bx, By, Cx, Cy}, Az, Bz, Cz));
   return valid_hit(ray, tri, watertight_finish<T, T>(ray, cull, U, V, W, Az, Bz, Cz));
 }
 
