@@ -144,12 +144,12 @@ bool decide(const MeshGeometry<T>& mesh, std::uint32_t geometry, std::uint32_t c
     const std::uint32_t index = order[slot];
     const Triangle<T> triangle = triangle_of(mesh.mesh, index);
     if (context.mode == Mode::any) {
-      if (triangle_hits(context.kernel, context.ray, triangle)) {
+      if (triangle_hits(context.kernel, context.ray, context.shear, triangle)) {
         changed = context.offer(Candidate<T>{0, geometry, index, 1, 0, 0}) || changed;  // only "found" is read
       }
       continue;
     }
-    const auto hit = triangle_hit(context.kernel, context.ray, triangle);
+    const auto hit = triangle_hit(context.kernel, context.ray, context.shear, triangle);
     if (hit) {
       changed = context.offer(Candidate<T>{hit->t, geometry, index, hit->b0, hit->b1, hit->b2}, &triangle) || changed;
     }

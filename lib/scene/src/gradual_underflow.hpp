@@ -6,8 +6,8 @@
 // threads of its BVH build (TBB workers), for speed, and leaves them set; a query that later runs
 // on such a thread (a RayBatch call, or a caller's own parallel loop) would read a subnormal
 // coordinate as 0 and could answer differently from the same query on another thread. So every
-// query clears both bits on entry and restores the caller's register on exit: two register
-// accesses per query.
+// single-ray query, and every range of rays a batch gives one thread, clears both bits on entry
+// and restores the caller's register on exit: two register accesses each.
 #pragma once
 
 #if defined(__SSE2__) || defined(_M_X64)

@@ -17,11 +17,20 @@ namespace raykit::scene_detail {
   return kernel == Kernel::exact || kernel == Kernel::exact_half_open;
 }
 
-// Embree's own triangle test (embree_native) runs inside Embree; this function is reached with
-// it only for a ray Embree cannot be given (EmbreeRay::Status::brute_force), and then uses
-// watertight, the family of the watertight Plücker test Embree runs in robust mode.
+// Whether triangle_hit runs watertight. Embree's own triangle test (embree_native) runs inside
+// Embree; triangle_hit is reached with it only for a ray Embree cannot be given
+// (EmbreeRay::Status::brute_force), and then uses watertight, the family of the watertight
+// Plücker test Embree runs in robust mode.
+[[nodiscard]] constexpr bool uses_watertight(Kernel kernel) noexcept {
+  return kernel == Kernel::watertight || kernel == Kernel::embree_native;
+}
+
+// intersect(ray, triangle, <the kernel's method>). `shear` is detail::watertight_shear(ray.dir),
+// computed once per query (read only when uses_watertight(kernel)): intersect(..., watertight)
+// is exactly watertight_sheared with that shear.
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> triangle_hit(Kernel kernel, const Ray<T>& ray,
+                                                         const detail::WatertightShear<T>& shear,
                                                          const Triangle<T>& triangle) noexcept {
   switch (kernel) {
     case Kernel::moller_trumbore: return intersect(ray, triangle, moller_trumbore);
@@ -30,7 +39,7 @@ template <class T>
     case Kernel::watertight:
     case Kernel::embree_native: break;
   }
-  return intersect(ray, triangle, watertight);
+  return detail::watertight_sheared(ray, shear, triangle, Cull::none);
 }
 
 // Whether triangle_hit would return a hit, for queries that need no t (occluded): the same
@@ -38,9 +47,10 @@ template <class T>
 // with), skipping the accurate t and barycentrics that cost most of an exact test
 // (docs/performance.md). exact_half_open has no decision-only form.
 template <class T>
-[[nodiscard]] bool triangle_hits(Kernel kernel, const Ray<T>& ray, const Triangle<T>& triangle) noexcept {
+[[nodiscard]] bool triangle_hits(Kernel kernel, const Ray<T>& ray, const detail::WatertightShear<T>& shear,
+                                 const Triangle<T>& triangle) noexcept {
   if (kernel == Kernel::exact) return classify(ray, triangle) != TriangleRelation::miss;
-  return triangle_hit(kernel, ray, triangle).has_value();
+  return triangle_hit(kernel, ray, shear, triangle).has_value();
 }
 
 template <class T>

@@ -26,6 +26,7 @@ struct QueryContext : RTCIntersectContext {
   QueryContext(const Ray<T>& ray_, Kernel kernel_, Mode mode_) noexcept
       : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_), closest(ray_, is_exact(kernel_)) {
     rtcInitIntersectContext(this);
+    if (uses_watertight(kernel)) shear = detail::watertight_shear(ray.dir);
   }
 
   // Records a hit (`triangle`: the triangle it is on, for a mesh hit); true when it changed the
@@ -57,6 +58,9 @@ struct QueryContext : RTCIntersectContext {
   const Ray<T>& ray;
   Kernel kernel;
   Mode mode;
+  // The ray-only part of watertight (Woop et al.'s permutation and shear), once per query as
+  // in Embree's ray precalculation, for every triangle the query tests (triangle_hit).
+  detail::WatertightShear<T> shear{};
   EmbreeRay embree;
   ClosestHit<T> closest;  // the closest mode's answer (closest_hit.hpp)
   bool found = false;

@@ -336,8 +336,9 @@ struct Scene<T>::Impl {
     }
   }
 
+  // The queries. Their caller holds a scene_detail::GradualUnderflow (gradual_underflow.hpp)
+  // throughout: one per single-ray call, one per range of a batch.
   [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray) const {
-    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     if (!is_valid(ray)) return std::nullopt;
     Context context(ray, kernel, scene_detail::Mode::closest);
     trace(context);
@@ -347,7 +348,6 @@ struct Scene<T>::Impl {
   }
 
   [[nodiscard]] bool occluded(const Ray<T>& ray) const {
-    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     if (!is_valid(ray)) return false;
     Context context(ray, kernel, scene_detail::Mode::any);
     trace(context);
@@ -355,7 +355,6 @@ struct Scene<T>::Impl {
   }
 
   [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const {
-    const scene_detail::GradualUnderflow ieee_subnormals;  // gradual_underflow.hpp
     std::vector<SceneHit<T>> result;
     if (!is_valid(ray)) return result;
     Context context(ray, kernel, scene_detail::Mode::all);
@@ -383,12 +382,14 @@ Impl& require(const std::unique_ptr<Impl>& impl) {
   return *impl;
 }
 
-// One result per ray, computed on all cores; each ray's answer is its single-ray answer.
+// One result per ray, computed on all cores; each ray's answer is its single-ray answer. The
+// floating-point environment is set once per range (each runs on one thread), not per ray.
 template <class T, class Result, class Query>
 std::vector<Result> for_each_ray(RayBatch<T> rays, const Query& query) {
   std::vector<Result> results(rays.count);
   if (rays.count != 0 && rays.rays == nullptr) throw std::invalid_argument("raykit::Scene: RayBatch with rays == nullptr");
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.count), [&](const tbb::blocked_range<std::size_t>& range) {
+    const scene_detail::GradualUnderflow ieee_subnormals;
     for (std::size_t i = range.begin(); i != range.end(); ++i) results[i] = query(rays.rays[i]);
   });
   return results;
@@ -474,6 +475,7 @@ template <class T>
 std::optional<SceneHit<T>> Scene<T>::intersect(const Ray<T>& ray) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
   return impl.intersect(ray);
 }
 
@@ -481,6 +483,7 @@ template <class T>
 bool Scene<T>::occluded(const Ray<T>& ray) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
   return impl.occluded(ray);
 }
 
@@ -488,6 +491,7 @@ template <class T>
 std::vector<SceneHit<T>> Scene<T>::all_hits(const Ray<T>& ray) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
   return impl.all_hits(ray);
 }
 
