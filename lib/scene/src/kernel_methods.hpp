@@ -17,17 +17,11 @@ namespace raykit::scene_detail {
   return kernel == Kernel::exact || kernel == Kernel::exact_half_open;
 }
 
-// Whether triangle_hit runs watertight. Embree's own triangle test (embree_native) runs inside
-// Embree; triangle_hit is reached with it only for a ray Embree cannot be given
-// (EmbreeRay::Status::brute_force), and then uses watertight, the family of the watertight
-// Plücker test Embree runs in robust mode.
-[[nodiscard]] constexpr bool uses_watertight(Kernel kernel) noexcept {
-  return kernel == Kernel::watertight || kernel == Kernel::embree_native;
-}
-
-// intersect(ray, triangle, <the kernel's method>). `shear` is detail::watertight_shear(ray.dir),
-// computed once per query (read only when uses_watertight(kernel)): intersect(..., watertight)
-// is exactly watertight_sheared with that shear.
+// Embree's own triangle test (embree_native) runs inside Embree; this function is reached with
+// it only for a ray Embree cannot be given (EmbreeRay::Status::brute_force), and then uses
+// watertight, the family of the watertight Plücker test Embree runs in robust mode. `shear` is
+// detail::watertight_shear(ray.dir), computed once per query (read by watertight only):
+// intersect(ray, triangle, watertight) is exactly watertight_sheared with that shear.
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> triangle_hit(Kernel kernel, const Ray<T>& ray,
                                                          const detail::WatertightShear<T>& shear,

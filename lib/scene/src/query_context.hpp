@@ -26,7 +26,7 @@ struct QueryContext : RTCIntersectContext {
   QueryContext(const Ray<T>& ray_, Kernel kernel_, Mode mode_) noexcept
       : RTCIntersectContext{}, ray(ray_), kernel(kernel_), mode(mode_), closest(ray_, is_exact(kernel_)) {
     rtcInitIntersectContext(this);
-    if (uses_watertight(kernel)) shear = detail::watertight_shear(ray.dir);
+    if (kernel == Kernel::watertight) shear = detail::watertight_shear(ray.dir);
   }
 
   // Records a hit (`triangle`: the triangle it is on, for a mesh hit); true when it changed the
@@ -59,7 +59,8 @@ struct QueryContext : RTCIntersectContext {
   Kernel kernel;
   Mode mode;
   // The ray-only part of watertight (Woop et al.'s permutation and shear), once per query as
-  // in Embree's ray precalculation, for every triangle the query tests (triangle_hit).
+  // in Embree's ray precalculation, for every triangle the query tests (triangle_hit); with
+  // embree_native only for a brute-force query (Scene<T>::Impl::brute_force).
   detail::WatertightShear<T> shear{};
   EmbreeRay embree;
   ClosestHit<T> closest;  // the closest mode's answer (closest_hit.hpp)

@@ -328,6 +328,7 @@ struct Scene<T>::Impl {
 
   // Every bounded primitive, for a ray Embree cannot be given (embree_space.hpp).
   void brute_force(Context& context) const {
+    if (kernel == Kernel::embree_native) context.shear = detail::watertight_shear(context.ray.dir);
     for (const auto& geometry : geometries) {
       const std::size_t count = scene_detail::primitive_count(*geometry);  // planes: none, trace() tested them
       for (std::size_t primitive = 0; primitive < count && !context.done(); ++primitive) {
