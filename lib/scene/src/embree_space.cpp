@@ -51,6 +51,15 @@ constexpr int max_refinements = 64;
   std::memcpy(&power, &bits, sizeof power);
   return x * power;
 }
+// std::ilogb(x) for a positive finite x, read from the exponent bits when x is normal: ilogb is
+// a libm call, and the direction's exponent is needed in every query.
+[[nodiscard]] int binary_exponent(double x) noexcept {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0 || biased == 0x7ff) return std::ilogb(x);
+  return biased - 1023;
+}
 [[nodiscard]] Vec3<double> scaled(const Vec3<double>& v, int exponent) noexcept {
   return {times_power_of_two(v.x, exponent), times_power_of_two(v.y, exponent), times_power_of_two(v.z, exponent)};
 }
@@ -178,6 +187,9 @@ EmbreeSpace::EmbreeSpace(const Box& scene_box) noexcept {
   region_ = outward(inflated(scene_box, times_power_of_two(pad_, -exponent_)));
   region_centred_ = outward(centred(region_, center_));
   region_local_ = {scaled(region_centred_.lo, exponent_), scaled(region_centred_.hi, exponent_)};
+  checked_ = inflated(region_local_, margin_);
+  margin_in_world_ = times_power_of_two(margin_, -exponent_);
+  tolerance_in_world_ = times_power_of_two(tolerance_, -exponent_);
 }
 
 RTCBounds EmbreeSpace::bounds(const Box& box) const noexcept {
@@ -208,23 +220,20 @@ EmbreeRay EmbreeSpace::ray(const Ray<double>& ray) const noexcept {
   const double t_in = std::max(clip.lo, ray.tmin), t_out = std::min(clip.hi, ray.tmax);
   if (!(t_in <= t_out)) return result;  // miss
 
-  const int direction_exponent = -std::ilogb(largest_magnitude(ray.dir));
+  const int direction_exponent = -binary_exponent(largest_magnitude(ray.dir));
   result.dir = convert<float>(scaled(ray.dir, direction_exponent));
   result.parameter_exponent = exponent_ - direction_exponent;
   result.start_hi = t_in;
   result.start_lo = 0;
 
-  const Box checked = inflated(region_local_, margin_);
-  const double margin_in_world = times_power_of_two(margin_, -exponent_);
-  const double tolerance_in_world = times_power_of_two(tolerance_, -exponent_);
   for (int refinement = 0; refinement < max_refinements; ++refinement) {
     const Vec3<double> start = start_point(ray.origin, ray.dir, center_, result.start_hi,
-                                           result.start_lo, tolerance_in_world);
+                                           result.start_lo, tolerance_in_world_);
     if (!is_finite(start)) break;
     const Vec3<float> origin = convert<float>(scaled(start, exponent_));
     const Vec3<double> wide = convert<double>(origin);
-    if (checked.lo.x <= wide.x && wide.x <= checked.hi.x && checked.lo.y <= wide.y &&
-        wide.y <= checked.hi.y && checked.lo.z <= wide.z && wide.z <= checked.hi.z) {
+    if (checked_.lo.x <= wide.x && wide.x <= checked_.hi.x && checked_.lo.y <= wide.y &&
+        wide.y <= checked_.hi.y && checked_.lo.z <= wide.z && wide.z <= checked_.hi.z) {
       result.origin = origin;
       result.tfar = result.far_parameter(t_out);
       result.status = EmbreeRay::Status::traced;
@@ -232,7 +241,7 @@ EmbreeRay EmbreeSpace::ray(const Ray<double>& ray) const noexcept {
     }
     // Too far from the region: move the start along the line from the rounded point to the
     // region inflated by delta/2 plus twice that point's rounding (so no point of it is passed).
-    const double spread = margin_in_world / 2 + 0x1p-51 * largest_magnitude(start);
+    const double spread = margin_in_world_ / 2 + 0x1p-51 * largest_magnitude(start);
     const Interval step = slab(start, ray.dir, inflated(region_centred_, step_up(spread, 1)));
     if (step.overflow) break;
     if (!(step.lo <= step.hi)) return result;  // the line misses the box: miss

@@ -119,6 +119,11 @@ class EmbreeSpace {
   Box region_{};           // R = B grown by the pad (world), rounded outward
   Box region_centred_{};   // R - c, rounded outward
   Box region_local_{};     // (R - c) 2^e
+  // Per-query constants of ray(), computed once: (R - c) 2^e inflated by delta (where the float
+  // origin must lie), and delta and the tolerance in world units.
+  Box checked_{};
+  double margin_in_world_ = 0;
+  double tolerance_in_world_ = 0;
 };
 
 }  // namespace raykit::scene_detail
