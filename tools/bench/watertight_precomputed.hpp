@@ -1,6 +1,6 @@
 // A proposed variant of raykit's watertight test, benchmarked only (never in include/raykit):
 // the ray-only part of Woop, Benthin & Wald 2013 (the axis permutation kx, ky, kz and the
-// shear Sx, Sy, Sz: a division and the dominant-axis selection) computed once per ray, as
+// shear Sx, Sy, Sz: three divisions and the dominant-axis selection) computed once per ray, as
 // Embree does in its ray precalculation, so a BVH traversal that tests k triangles per ray
 // pays it once instead of k times. Both parts are raykit's own (detail::watertight_shear and
 // detail::watertight_sheared, which intersect(ray, tri, raykit::watertight) calls in turn), so

@@ -117,11 +117,10 @@ template <class T>
   const std::size_t mirrored = dir[kz] < 0;
   const std::size_t kx = (kz + 1 + mirrored) % 3;
   const std::size_t ky = (kz + 2 - mirrored) % 3;
-  // One division: Sx = dir[kx] * Sz rounds differently from the paper's dir[kx] / dir[kz] (and
-  // Sy likewise), which costs no watertightness: that needs only that every triangle tested
-  // against the ray is sheared by the same Sx, Sy, Sz.
-  const T Sz = T(1) / dir[kz];
-  return {kx, ky, kz, dir[kx] * Sz, dir[ky] * Sz, Sz};
+  // The paper's quotients, each correctly rounded: Sx = dir[kx] * (1 / dir[kz]) would save two
+  // divisions but round twice, and a ray aimed exactly at a vertex would then land a rounding
+  // away from it far more often (a quarter of raykit-hash's vertex-family hits).
+  return {kx, ky, kz, dir[kx] / dir[kz], dir[ky] / dir[kz], T(1) / dir[kz]};
 }
 
 // The edge functions recomputed in wider_t<T>, after one of them came out exactly zero. A zero
