@@ -632,8 +632,8 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       {"none.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
       // OpenMesh's OFF reader takes the header from the first line only.
       {"comment.off", "# a comment\nOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "must be the first line"},
-      // The counts on the header's line: OpenMesh's reader then reads a vertex as counts.
-      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "OpenMesh's off reader reads"},
+      // The counts on the header's line: refused (OpenMesh's reader reads them from the data).
+      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "line 1: the vertex, face and edge counts must have their own line"},
       {"magic.ply", "plx\n", "not a PLY file"},
       {"unended.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "no end_header"},
       {"type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n", "unknown property type \"float128\""},

@@ -12,6 +12,9 @@
 //                  within one float ulp of raykit's rounded to float: strtof rounds the decimal
 //                  directly, which can differ by one), so that its attributes belong to raykit's
 //                  vertices; a file the two read differently is a MeshError.
+//                  OpenMesh reads a file only after raykit's reader and validate() have
+//                  accepted it: its readers trust the header's counts and loop or allocate by
+//                  them, and raykit's readers have checked each against the bytes that follow.
 //   STL            raykit alone (read_stl.cpp says why).
 //   OM             OpenMesh alone (its own format), after om_structure.cpp has checked the
 //                  chunks; faces from its halfedges.
@@ -80,40 +83,6 @@ void require_same_vertices(const std::string& path, const std::string& format,
   }
 }
 
-struct FileData {
-  MeshRecords records;
-  VertexAttributes attributes;
-};
-
-FileData read_file_data(const std::string& path, const std::string& format) {
-  const std::string bytes = mesh_file::read_file(path);
-  if (format == "stl") return {mesh_file::read_stl(path, bytes), {}};
-  if (format == "om") {
-    mesh_file::check_om_structure(path, bytes);
-    mesh_file::OpenMeshRead read = mesh_file::read_with_openmesh(path, format, &bytes);
-    return {std::move(read.records), std::move(read.attributes)};
-  }
-  // A UTF-8 byte order mark is no part of the first line (else that line's keyword, "v" or
-  // "OFF", would go unrecognised; OpenMesh's readers, which see it, then disagree loudly).
-  std::string_view text = bytes;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  FileData data;
-  mesh_file::OpenMeshRead openmesh;
-  if (format == "off") {
-    data.records = mesh_file::read_off(path, text);
-    // OpenMesh's OFF reader misreads comment lines (it reads no vertex after one), so it reads
-    // the file's lines with the comments taken out.
-    const std::string without_comments = mesh_file::content_lines(text);
-    openmesh = mesh_file::read_with_openmesh(path, format, &without_comments);
-  } else {
-    data.records = format == "obj" ? mesh_file::read_obj(path, text) : mesh_file::read_ply(path, bytes);
-    openmesh = mesh_file::read_with_openmesh(path, format);
-  }
-  require_same_vertices(path, format, data.records, openmesh.records);
-  data.attributes = std::move(openmesh.attributes);
-  return data;
-}
-
 // What every format must satisfy, whoever read it.
 void validate(const std::string& path, const MeshRecords& records) {
   const std::size_t vertices = records.positions.size();
@@ -138,6 +107,47 @@ void validate(const std::string& path, const MeshRecords& records) {
       }
     }
   }
+}
+
+struct FileData {
+  MeshRecords records;
+  VertexAttributes attributes;
+};
+
+FileData read_file_data(const std::string& path, const std::string& format) {
+  const std::string bytes = mesh_file::read_file(path);
+  if (format == "stl") {
+    FileData data{mesh_file::read_stl(path, bytes), {}};
+    validate(path, data.records);
+    return data;
+  }
+  if (format == "om") {
+    mesh_file::check_om_structure(path, bytes);
+    mesh_file::OpenMeshRead read = mesh_file::read_with_openmesh(path, format, &bytes);
+    validate(path, read.records);
+    return {std::move(read.records), std::move(read.attributes)};
+  }
+  // A UTF-8 byte order mark is no part of the first line (else that line's keyword, "v" or
+  // "OFF", would go unrecognised; OpenMesh's readers, which see it, then disagree loudly).
+  std::string_view text = bytes;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  FileData data;
+  mesh_file::OpenMeshRead openmesh;
+  if (format == "off") {
+    data.records = mesh_file::read_off(path, text);
+    validate(path, data.records);
+    // OpenMesh's OFF reader misreads comment lines (it reads no vertex after one), so it reads
+    // the file's lines with the comments taken out.
+    const std::string without_comments = mesh_file::content_lines(text);
+    openmesh = mesh_file::read_with_openmesh(path, format, &without_comments);
+  } else {
+    data.records = format == "obj" ? mesh_file::read_obj(path, text) : mesh_file::read_ply(path, bytes);
+    validate(path, data.records);
+    openmesh = mesh_file::read_with_openmesh(path, format);
+  }
+  require_same_vertices(path, format, data.records, openmesh.records);
+  data.attributes = std::move(openmesh.attributes);
+  return data;
 }
 
 template <class T>
@@ -233,7 +243,6 @@ LoadedMesh<T> load_mesh_with_report(const std::string& path) {
   mesh_file::check_file(path);  // missing, a directory or empty, before the format is asked
   const std::string format = format_of(path);
   const FileData data = read_file_data(path, format);
-  validate(path, data.records);
   return build<T>(path, format, data);
 }
 

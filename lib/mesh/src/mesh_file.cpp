@@ -162,14 +162,20 @@ Vec3<double> parse_position(const std::string& path, const std::string& where, s
   for (std::size_t k = 0; k < 3; ++k) {
     const std::optional<double> value = parse_number(tokens[k]);
     if (!value) {
-      fail(path, where + ": vertex coordinate \"" + std::string(tokens[k]) + "\" is not a number");
+      fail(path, where + ": vertex coordinate " + quoted(tokens[k]) + " is not a number");
     }
     if (!std::isfinite(*value)) {
-      fail(path, where + ": vertex coordinate \"" + std::string(tokens[k]) + "\" is not finite");
+      fail(path, where + ": vertex coordinate " + quoted(tokens[k]) + " is not finite");
     }
     xyz[k] = *value;
   }
   return {xyz[0], xyz[1], xyz[2]};
+}
+
+std::string quoted(std::string_view token) {
+  constexpr std::size_t longest = 60;
+  if (token.size() <= longest) return "\"" + std::string(token) + "\"";
+  return "\"" + std::string(token.substr(0, longest)) + "...\"";
 }
 
 std::string describe(const Vec3<double>& position) {

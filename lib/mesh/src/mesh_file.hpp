@@ -86,6 +86,10 @@ class TextLines {
                                           std::string_view x, std::string_view y,
                                           std::string_view z);
 
+// A token of the file between double quotes for a message, cut to its first 60 characters and
+// "..." when longer (a hostile file's token can be megabytes).
+[[nodiscard]] std::string quoted(std::string_view token);
+
 // "(x, y, z)" with every digit needed to tell the double apart.
 [[nodiscard]] std::string describe(const Vec3<double>& position);
 

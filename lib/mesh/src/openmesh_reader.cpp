@@ -4,6 +4,7 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
 #include <OpenMesh/Core/IO/IOManager.hh>
@@ -243,16 +244,16 @@ class CapturedLogs {
   // about an undefined material at every face that uses it).
   std::vector<std::string> lines() {
     for (std::ostream* stream : streams_) stream->flush();
-    std::vector<std::pair<std::string, std::size_t>> counted;
+    std::vector<std::pair<std::string, std::size_t>> counted;  // in the order first logged
+    std::unordered_map<std::string, std::size_t> position;     // each line's entry in counted
     std::istringstream in(text_.str());
     for (std::string line; std::getline(in, line);) {
       const std::size_t start = line.find_first_not_of(" \t\r");
       if (start == std::string::npos) continue;
       line = line.substr(start, line.find_last_not_of(" \t\r") + 1 - start);
-      const auto same = std::find_if(counted.begin(), counted.end(),
-                                     [&](const auto& entry) { return entry.first == line; });
-      if (same == counted.end()) counted.emplace_back(line, 1);
-      else ++same->second;
+      const auto [entry, added] = position.try_emplace(line, counted.size());
+      if (added) counted.emplace_back(line, 1);
+      else ++counted[entry->second].second;
     }
     std::vector<std::string> lines;
     for (const auto& [line, count] : counted) {

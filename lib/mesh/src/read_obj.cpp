@@ -1,11 +1,45 @@
 // OBJ (Wavefront): the "v x y z ..." and "f v1 v2 v3 ..." lines; a face corner is
 // v, v/vt, v//vn or v/vt/vn with 1-based indices, negative ones counting back from the last
 // vertex read. Other lines (vt, vn, groups, materials, lines, points) are OpenMesh's or nobody's.
+#include <filesystem>
 #include <string>
 
 #include "mesh_file.hpp"
 
 namespace raykit::mesh_file {
+
+namespace {
+
+// A corner's form: v, v/vt, v//vn or v/vt/vn, vt and vn integers when given. (OpenMesh's reader
+// takes a corner apart in time quadratic in its slashes; it sees only corners of this form.)
+bool is_corner(std::string_view corner) {
+  std::size_t parts = 0;
+  for (std::size_t start = 0;; ++parts) {
+    const std::size_t slash = corner.find('/', start);
+    const std::string_view part = corner.substr(start, slash == std::string_view::npos ? slash : slash - start);
+    if (parts > 0 && !part.empty() && !parse_integer(part)) return false;
+    if (slash == std::string_view::npos) break;
+    start = slash + 1;
+  }
+  return parts < 3;
+}
+
+// OpenMesh's reader opens a material library at the OBJ file's folder followed by the name;
+// a device or FIFO there (/dev/zero, a terminal) would be read without end.
+void check_material_library(const std::string& path, const std::string& where, std::string_view line) {
+  const std::size_t start = line.find_first_not_of(" \t\r\f\v", line.find("mtllib") + 6);
+  if (start == std::string_view::npos) return;
+  const std::string name(line.substr(start, line.find_last_not_of(" \t\r\f\v") + 1 - start));
+  const std::string library = path.substr(0, path.rfind('/') + 1) + name;
+  std::error_code error;
+  const std::filesystem::file_type type = std::filesystem::status(library, error).type();
+  if (type != std::filesystem::file_type::not_found && type != std::filesystem::file_type::none &&
+      type != std::filesystem::file_type::regular) {
+    fail(path, where + ": the material library \"" + name + "\" is not a regular file");
+  }
+}
+
+}  // namespace
 
 MeshRecords read_obj(const std::string& path, std::string_view text) {
   MeshRecords records;
@@ -23,9 +57,8 @@ MeshRecords read_obj(const std::string& path, std::string_view text) {
       if (tokens.size() < 4) fail(path, where() + ": a face needs at least three vertices");
       for (std::size_t i = 1; i < tokens.size(); ++i) {
         const std::optional<std::int64_t> index = parse_integer(tokens[i].substr(0, tokens[i].find('/')));
-        if (!index || *index == 0) {
-          fail(path, where() + ": \"" + std::string(tokens[i]) +
-                         "\" is not a vertex reference (v, v/vt, v//vn or v/vt/vn, v a nonzero integer)");
+        if (!index || *index == 0 || !is_corner(tokens[i])) {
+          fail(path, where() + ": " + quoted(tokens[i]) + " is not a vertex reference (v, v/vt, v//vn or v/vt/vn, v a nonzero integer)");
         }
         const auto read_so_far = static_cast<std::int64_t>(records.positions.size());
         const std::int64_t resolved = *index > 0 ? *index - 1 : read_so_far + *index;
@@ -36,6 +69,8 @@ MeshRecords read_obj(const std::string& path, std::string_view text) {
       }
       records.end_face();
       records.face_lines.push_back(lines.line_number());
+    } else if (tokens[0] == "mtllib") {
+      check_material_library(path, where(), line);
     }
   }
   return records;

@@ -25,7 +25,7 @@ std::size_t count_of(const std::string& path, const std::string& where, std::str
                      const char* what) {
   const std::optional<std::int64_t> count = parse_integer(token);
   if (!count || *count < 0) {
-    fail(path, where + ": the " + what + " count \"" + std::string(token) + "\" is not a count");
+    fail(path, where + ": the " + what + " count " + quoted(token) + " is not a count");
   }
   return static_cast<std::size_t>(*count);
 }
@@ -41,16 +41,19 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
   std::vector<std::string_view> tokens = tokens_of(line);
   std::string unsupported;
   if (!is_off_keyword(tokens[0], unsupported)) {
-    fail(path, where() + ": \"" + std::string(tokens[0]) +
-                   "\" is not an OFF header (OFF, COFF, NOFF, STOFF, ...)");
+    fail(path, where() + ": " + quoted(tokens[0]) + " is not an OFF header (OFF, COFF, NOFF, STOFF, ...)");
   }
   if (!unsupported.empty()) fail(path, unsupported + " (homogeneous or n-dimensional) is not supported");
   if (tokens.size() > 1 && tokens[1] == "BINARY") fail(path, "binary OFF is not supported");
-  tokens.erase(tokens.begin());
-  if (tokens.empty()) {  // the counts usually have their own line
-    if (!lines.next(line)) fail(path, "the file ends before the vertex and face counts");
-    tokens = tokens_of(line);
+  // OpenMesh's OFF reader takes its counts from the line after the header keyword only (with
+  // them on the keyword's line it reads the counts from the data, and on "OFF 0 0 0" it loops
+  // without end), so the two readers agree only when they have their own line.
+  if (tokens.size() > 1) {
+    fail(path, where() + ": the vertex, face and edge counts must have their own line, after \"" +
+                   std::string(tokens[0]) + "\"");
   }
+  if (!lines.next(line)) fail(path, "the file ends before the vertex and face counts");
+  tokens = tokens_of(line);
   if (tokens.size() != 3) {
     fail(path, where() + ": expected the counts \"vertices faces edges\", found " +
                    std::to_string(tokens.size()) + " numbers");
@@ -84,7 +87,7 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
     for (std::size_t k = 1; k <= corners; ++k) {
       const std::optional<std::int64_t> index = parse_integer(tokens[k]);
       if (!index || *index < 0) {
-        fail(path, where() + ": \"" + std::string(tokens[k]) + "\" is not a vertex index");
+        fail(path, where() + ": " + quoted(tokens[k]) + " is not a vertex index");
       }
       records.corners.push_back(*index);
     }

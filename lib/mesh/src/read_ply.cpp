@@ -90,7 +90,7 @@ Header read_header(const std::string& path, std::string_view bytes) {
       } else if (tokens[1] == "binary_big_endian") {
         header.encoding = Encoding::big_endian;
       } else {
-        problem("unknown PLY encoding \"" + std::string(tokens[1]) + "\"");
+        problem("unknown PLY encoding " + quoted(tokens[1]));
       }
       have_format = true;
     } else if (tokens[0] == "element") {
@@ -110,14 +110,14 @@ Header read_header(const std::string& path, std::string_view bytes) {
         property = {std::string(tokens[4]), *item_type, count_type};
       } else if (tokens.size() == 3) {
         const std::optional<Scalar> type = scalar_named(tokens[1]);
-        if (!type) problem("unknown property type \"" + std::string(tokens[1]) + "\"");
+        if (!type) problem("unknown property type " + quoted(tokens[1]));
         property = {std::string(tokens[2]), *type, std::nullopt};
       } else {
         problem("expected \"property <type> <name>\" or \"property list <type> <type> <name>\"");
       }
       header.elements.back().properties.push_back(property);
     } else {
-      problem("unknown PLY header line \"" + std::string(line) + "\"");
+      problem("unknown PLY header line " + quoted(line));
     }
   }
   if (!have_format) fail(path, "the PLY header has no format line");
@@ -195,7 +195,7 @@ class Values {
       value = static_cast<double>(*integer);
     }
     if (!value) {
-      fail(path_, "line " + std::to_string(line_) + ": \"" + std::string(token) + "\" in " + where +
+      fail(path_, "line " + std::to_string(line_) + ": " + quoted(token) + " in " + where +
                       " is not " + (is_integral(type) ? "an integer" : "a number"));
     }
     // A float property holds a float, whatever digits the writer printed: the number rounded to
@@ -218,10 +218,43 @@ std::optional<std::size_t> property_index(const Element& element, std::string_vi
   return std::nullopt;
 }
 
+// The fewest bytes a record of the element takes: a binary record its scalars and list lengths,
+// an ASCII one a character per value (lists' items come on top of both).
+std::uint64_t smallest_record(const Element& element, Encoding encoding) {
+  std::uint64_t bytes = 0;
+  for (const Property& property : element.properties) {
+    bytes += encoding == Encoding::ascii ? 1 : size_of(property.count_type.value_or(property.type));
+  }
+  return bytes;
+}
+
+// Every count the header announces must fit in the bytes after it, before anything loops on
+// it (raykit's reader here, OpenMesh's reader after it, which reserves and loops by the counts
+// and reads records of no properties without consuming anything).
+void check_counts(const std::string& path, const Header& header, std::size_t body_bytes) {
+  std::uint64_t remaining = body_bytes;
+  for (const Element& element : header.elements) {
+    if (element.count == 0) continue;
+    const std::string records = std::to_string(element.count) + " records";
+    if (element.properties.empty()) {
+      fail(path, "the header announces " + records + " of element " + quoted(element.name) +
+                     ", which has no properties");
+    }
+    const std::uint64_t smallest = smallest_record(element, header.encoding);
+    if (element.count > remaining / smallest) {
+      fail(path, "the file ends in element " + quoted(element.name) + ": the header announces " +
+                     records + " of at least " + std::to_string(smallest) + " bytes, and " +
+                     std::to_string(remaining) + " bytes follow");
+    }
+    remaining -= element.count * smallest;
+  }
+}
+
 }  // namespace
 
 MeshRecords read_ply(const std::string& path, std::string_view bytes) {
   const Header header = read_header(path, bytes);
+  check_counts(path, header, bytes.size() - header.body);
   Values values(path, bytes, header);
   MeshRecords records;
   bool have_vertices = false, have_faces = false;
@@ -244,9 +277,7 @@ MeshRecords read_ply(const std::string& path, std::string_view bytes) {
       indices = *index;
       have_faces = true;
     }
-    // Every record consumes at least one value, so a count larger than the file can hold ends
-    // in "the file ends in ..." rather than in a long loop.
-    if (element.properties.empty()) continue;
+    if (element.properties.empty()) continue;  // (and none of its records, by check_counts)
     for (std::uint64_t i = 0; i < element.count; ++i) {
       const auto where = [&] { return element.name + " " + std::to_string(i) + " of " + std::to_string(element.count); };
       std::array<double, 3> position{};
