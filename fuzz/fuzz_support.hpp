@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "property.hpp"
 #include "raykit/raykit.hpp"
 #include "support/hexfloat.hpp"
 #include "support/oracle_families.hpp"
@@ -100,13 +101,7 @@ class FuzzInput {
 
 // ---- the property check ---------------------------------------------------------------------
 
-// Prints the broken property and the case in hexadecimal floating point (printf's %a,
-// exact), then aborts, so that libFuzzer saves the input and the replay program fails.
-inline void require(bool holds, const char* property, const std::string& inputs) {
-  if (holds) return;
-  std::fprintf(stderr, "raykit fuzz: property violated: %s\n%s\n", property, inputs.c_str());
-  std::abort();
-}
+// require (property.hpp): the case is printed in hexadecimal floating point (printf's %a, exact).
 
 template <class T>
 const char* precision_name() {

@@ -4,8 +4,13 @@
 // demo meshes, the glmark2 bunny, the assimp-testmodels corpus; fetched by tools/fetch-*.sh).
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -733,6 +738,136 @@ TEST_CASE("mesh: malformed OM files never reach OpenMesh's assertions", "[specia
   WARN("single-byte corruptions of a " << om.size() << "-byte OM file:" << summary.str());
   CHECK(outcomes["loaded"] > 0);
   CHECK(outcomes.size() > 3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// [special]: hostile files, bounded in time and memory
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool address_sanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool address_sanitizer = true;
+#else
+constexpr bool address_sanitizer = false;
+#endif
+#else
+constexpr bool address_sanitizer = false;
+#endif
+
+struct BoundedLoad {
+  std::string problem;  // as load_problem, for float and double alike ("float: ..." otherwise)
+  double seconds = 0;   // both loads
+};
+
+// Loads each file as float and double in a child process whose address space may grow by
+// 512 MiB at most (not under AddressSanitizer, whose shadow memory needs terabytes of it) and
+// which a 60 s alarm ends: a regression to an unbounded reader fails here instead of swapping
+// or hanging. "" in `failure` unless the child ended abnormally.
+std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std::string& failure) {
+  int channel[2];
+  REQUIRE(pipe(channel) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    close(channel[0]);
+    if (!address_sanitizer) {
+      std::ifstream statm("/proc/self/statm");
+      std::size_t pages = 0;
+      statm >> pages;
+      const rlim_t bytes = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{512} << 20);
+      const rlimit limit{bytes, bytes};
+      setrlimit(RLIMIT_AS, &limit);
+    }
+    alarm(60);
+    std::string report;
+    for (const std::string& path : paths) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto problem = [&](auto precision) {
+        try {
+          (void)raykit::load_mesh_with_report<decltype(precision)>(path);
+          return std::string("(loaded)");
+        } catch (const MeshError& error) {
+          return error.problem();
+        } catch (const std::exception& error) {
+          return std::string("not a MeshError: ") + error.what();
+        }
+      };
+      const std::string as_double = problem(0.0), as_float = problem(0.0f);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      report += (as_float == as_double ? as_double : "float: " + as_float) + '\t' + std::to_string(seconds) + '\n';
+    }
+    for (std::size_t written = 0; written < report.size();) {
+      const ssize_t n = write(channel[1], report.data() + written, report.size() - written);
+      if (n <= 0) _exit(2);
+      written += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(channel[1]);
+  std::string report;
+  char buffer[4096];
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) report.append(buffer, static_cast<std::size_t>(n));
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (WIFSIGNALED(status)) failure = "the loading process was killed by signal " + std::to_string(WTERMSIG(status));
+  else if (WEXITSTATUS(status) != 0) failure = "the loading process exited with " + std::to_string(WEXITSTATUS(status));
+  std::vector<BoundedLoad> loads;
+  std::istringstream lines(report);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t tab = line.rfind('\t');
+    loads.push_back({line.substr(0, tab), std::stod(line.substr(tab + 1))});
+  }
+  return loads;
+}
+
+}  // namespace
+
+// The hostile files of tests/data/hostile (README there): each announces far more than it
+// holds, or makes a reader loop or read without end; each must be refused with its message
+// within milliseconds and megabytes. Two more are written here, too large to commit.
+TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", "[special]") {
+  struct Case {
+    std::string path;
+    const char* problem;
+    double seconds;  // the bound (generous: sanitizer builds, a busy machine)
+  };
+  const std::string hostile = std::string(RAYKIT_TEST_SOURCE_DIR) + "/data/hostile/";
+  std::string usemtl = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int m = 0; m < 65536; ++m) usemtl += "usemtl undefined_" + std::to_string(m) + "\nf 1 2 3\n";
+  const std::vector<Case> cases{
+      {hostile + "off-counts-on-header-line.off",
+       "line 1: the vertex, face and edge counts must have their own line, after \"OFF\"", 2},
+      {hostile + "ply-element-without-properties.ply",
+       "the header announces 1000000000000000 records of element \"junk\", which has no properties", 2},
+      {hostile + "ply-element-without-properties-binary.ply",
+       "the header announces 1000000000000000 records of element \"junk\", which has no properties", 2},
+      {hostile + "ply-many-elements-without-properties.ply",
+       "the header announces 1000000000 records of element \"e0\", which has no properties", 2},
+      {hostile + "ply-count-beyond-file-binary.ply",
+       "the file ends in element \"vertex\": the header announces 1000000000 records of at least 12 "
+       "bytes, and 49 bytes follow", 2},
+      {hostile + "obj-material-library-device.obj", "line 1: the material library \"../../", 2},
+      {hostile + "obj-corner-of-many-slashes.obj", "line 4: \"1////", 2},
+      {scratch().write("slashes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1" + std::string(600000, '/') + " 2 3\n"),
+       "is not a vertex reference (v, v/vt, v//vn or v/vt/vn", 5},
+      // 64k distinct undefined materials: OpenMesh logs one line each, collected in linear time.
+      {scratch().write("usemtl.obj", usemtl), "(loaded)", 5},
+  };
+  std::vector<std::string> paths;
+  for (const Case& c : cases) paths.push_back(c.path);
+  std::string failure;
+  const std::vector<BoundedLoad> loads = load_bounded(paths, failure);
+  CHECK(failure == "");
+  REQUIRE(loads.size() == cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    INFO(cases[i].path << ": " << loads[i].problem << " in " << loads[i].seconds << " s");
+    CHECK(contains(loads[i].problem, cases[i].problem));
+    CHECK(loads[i].seconds < cases[i].seconds);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
