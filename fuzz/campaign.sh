@@ -5,11 +5,12 @@
 # to OUT/<target>/artifacts/; the cov/ft lines of each chunk to OUT/<target>/log.
 #
 #   fuzz/campaign.sh BUILD_DIR OUT [BUDGET=1800] [CHUNK=600] TARGET...
-#   e.g. fuzz/campaign.sh build-fuzz /tmp/campaign 1800 600 fuzz_triangle fuzz_sphere
+#   e.g. fuzz/campaign.sh build-fuzz /tmp/campaign 1800 600 fuzz_mesh
 set -euo pipefail
 build=$1 out=$2 budget=${3:-1800} chunk=${4:-600}
 shift 4
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/target-flags.sh"
 for target in "$@"; do
   binary="$build/fuzz/${target}_fuzzer"
   [[ -x $binary ]] || { echo "campaign: $binary not built (configure with CXX=clang++)" >&2; exit 2; }
@@ -21,9 +22,11 @@ for target in "$@"; do
   base=$(children_ticks) used=0 round=0
   while (( used < budget )); do
     round=$((round + 1))
-    # -timeout: an input slower than 10 s is a finding (slow-unit / timeout artifact).
-    "$binary" -max_total_time="$chunk" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
-      -dict="$here/special.dict" -artifact_prefix="$dir/artifacts/" \
+    # The target's dictionary and limits (target-flags.sh): an input beyond them is a finding
+    # (slow-unit / timeout / oom artifact).
+    # shellcheck disable=SC2046
+    "$binary" -max_total_time="$chunk" -print_final_stats=1 $(raykit_fuzz_target_flags "$target") \
+      -artifact_prefix="$dir/artifacts/" \
       "$dir/corpus" "$here/corpus/$target" >>"$dir/log" 2>&1 || echo "round $round: exit $?" >>"$dir/log"
     used=$(( ($(children_ticks) - base) / $(getconf CLK_TCK) ))
     echo "round $round: cpu seconds so far $used" >>"$dir/log"

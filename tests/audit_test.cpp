@@ -201,6 +201,11 @@ TEST_CASE("audit: bad arguments exit non-zero with a message", "[unit]") {
   fails_with({"--families", "triangle/nowhere"}, "unknown family \"triangle/nowhere\"");
   fails_with({"--methods", "fastest"}, "unknown method \"fastest\"");
   fails_with({"--precisions", "half"}, "unknown precision \"half\"");
+  // Refused before anything runs: the per-case errors of 10^8 cases (up to 200 GB) exceed memory.
+  fails_with({"--cases", "100000000"}, "more than this machine's memory");
+  const std::string huge_mesh = (out / "huge.off").string();
+  std::ofstream(huge_mesh) << "OFF\n4000000000000000000 1 0\n0 0 0\n";
+  fails_with({"--cases", "10", "--mesh", huge_mesh}, "raykit-audit: error:");
   fails_with({"--mesh", "/nonexistent/mesh.off"}, "/nonexistent/mesh.off: cannot open");
   const std::string open_mesh = (out / "open.off").string();
   std::ofstream(open_mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";  // one triangle: not closed

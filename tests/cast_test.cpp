@@ -3,8 +3,13 @@
 // determinism across thread counts, and its error messages and exit statuses.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +17,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -395,6 +401,29 @@ TEST_CASE("cast: bad input gets a message and a non-zero status, never a crash",
     CHECK(outcome.status == test.status);
     for (const std::string& part : test.message) CHECK_THAT(outcome.output, Catch::Contains(part));
   }
+}
+
+TEST_CASE("cast: an interrupted render leaves no output file, partial or not", "[cast]") {
+  const fs::path folder = work_folder("interrupt");
+  const std::string mesh = write_file(folder / "octahedron.off", octahedron_off);
+  const std::string out = (folder / "out.png").string();
+  // A render of several seconds on one thread, interrupted after half a second.
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    execl(RAYKIT_CAST_EXECUTABLE, RAYKIT_CAST_EXECUTABLE, mesh.c_str(), "--size", "6000x6000", "--threads",
+          "1", "--stats", (folder / "stats.json").c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(child, SIGINT);
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGINT);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(folder)) left.push_back(entry.path().filename().string());
+  CHECK(left == std::vector<std::string>{"octahedron.off"});
 }
 
 TEST_CASE("cast: on the bunny, exact is right wherever embree_native differs", "[cast][mesh]") {

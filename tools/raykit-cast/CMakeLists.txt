@@ -8,6 +8,7 @@ add_executable(raykit-cast
   src/main.cpp
   src/options.cpp
   src/run.cpp
+  src/output_file.cpp
   src/scene_file.cpp
   src/json_reader.cpp
   src/transform.cpp

@@ -1,8 +1,9 @@
 // raykit-audit: the robustness report (issue "bench"). Runs the oracle case families for every
 // method and precision against the CGAL oracle, the closed-mesh leak and parity rays, the
 // far/small sphere sweep and the leak map; prints the Markdown report and writes it with its
-// charts (SVG, PNG) to --out. Exit status 0 on success, 1 on a bad argument or an unwritable
-// output, with a message naming the problem.
+// charts (SVG, PNG) to --out. Exit status 0 on success, 1 on a bad argument (--cases beyond
+// what this machine's memory holds among them) or an unwritable output, 3 when memory runs out,
+// with a message naming the problem.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -11,8 +12,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 #include <string>
+
+#include <unistd.h>
 
 #include "charts.hpp"
 #include "closed_meshes.hpp"
@@ -42,8 +46,36 @@ std::string command_line(int argc, char** argv) {
   return text;
 }
 
+constexpr int out_of_memory_status = 3;
+
+// Refuses, before anything runs, a --cases whose per-case t errors (a double per case in each
+// row of a family, method and precision; at most six methods per primitive) could exceed the
+// machine's memory.
+void check_memory(const Options& options) {
+  const Selection& selection = options.selection;
+  std::size_t families = 0, methods = 0, precisions = 0;
+  for (const std::string& id : known_family_ids()) {
+    families += selection.wants_family(id.substr(0, id.find('/')), id);
+  }
+  for (const std::string& method : known_methods()) methods += selection.wants_method(method);
+  for (const char* precision : {"float", "double"}) precisions += selection.wants_precision(precision);
+  const double bytes = static_cast<double>(options.cases) * static_cast<double>(families) *
+                       static_cast<double>(std::min<std::size_t>(methods, 6)) *
+                       static_cast<double>(precisions) * sizeof(double);
+  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page_size <= 0) return;
+  const double memory = static_cast<double>(pages) * static_cast<double>(page_size);
+  if (bytes > memory) {
+    throw std::invalid_argument("--cases " + std::to_string(options.cases) + " would keep up to " +
+                                std::to_string(static_cast<long long>(bytes / (1 << 20))) +
+                                " MiB of per-case errors, more than this machine's memory (" +
+                                std::to_string(static_cast<long long>(memory / (1 << 20))) + " MiB)");
+  }
+}
+
 int run(const Options& options, const std::string& command) {
   validate(options.selection);
+  check_memory(options);
   std::filesystem::create_directories(options.out);
   const auto started = std::chrono::steady_clock::now();
   const auto progress = [&](const std::string& what) {
@@ -149,6 +181,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     return run(options, command_line(argc, argv));
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "raykit-audit: error: out of memory (--cases or the mesh too large for this machine)\n");
+    return out_of_memory_status;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raykit-audit: error: %s\n", error.what());
     return 1;

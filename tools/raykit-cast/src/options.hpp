@@ -41,6 +41,8 @@ struct Options {
 // The exit status of a usage error (bad option or value); 1 is a failure at run time (a bad
 // mesh or scene file, an unwritable output), 0 success (and --help, --version).
 inline constexpr int usage_error_status = 2;
+// The exit status when memory runs out (std::bad_alloc: meshes too large for the machine).
+inline constexpr int out_of_memory_status = 3;
 
 // The options, or the exit status when parsing ended the program (--help, --version, a usage
 // error; the message has been printed).

@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 #include <unistd.h>
 
 #include "arbitrate.hpp"
 #include "compare.hpp"
+#include "output_file.hpp"
 #include "progress.hpp"
 #include "raykit/image.hpp"
 #include "render.hpp"
@@ -39,6 +41,21 @@ void check_destination(const std::string& path) {
   }
 }
 
+// Refuses, before reading it, a mesh file larger than the machine's memory: loading needs
+// the file and its vertices and faces in memory, several times its size in all.
+void check_mesh_size(const MeshDescription& mesh) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(mesh.path, error);
+  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
+  if (error || pages <= 0 || page_size <= 0) return;  // load_mesh reports a missing file
+  const auto memory = static_cast<std::uintmax_t>(pages) * static_cast<std::uintmax_t>(page_size);
+  if (bytes > memory) {
+    throw std::runtime_error(mesh.path + ": the mesh file (" + std::to_string(bytes >> 20) +
+                             " MiB) is larger than this machine's memory (" +
+                             std::to_string(memory >> 20) + " MiB)");
+  }
+}
+
 SceneDescription describe(const Options& options) {
   SceneDescription description =
       options.scene_file ? read_scene_file(*options.scene_file) : SceneDescription{};
@@ -48,6 +65,7 @@ SceneDescription describe(const Options& options) {
     mesh.origin = "command line mesh " + path;
     description.meshes.push_back(mesh);
   }
+  for (const MeshDescription& mesh : description.meshes) check_mesh_size(mesh);
   // The command line's camera settings override the scene file's.
   CameraDescription& camera = description.camera;
   if (options.camera.eye) camera.eye = options.camera.eye;
@@ -86,7 +104,7 @@ int run_in(const Options& options, const SceneDescription& description) {
   const Render rendered = render(world, scene, camera, settings);
   report.counts = rendered.counts;
   report.seconds = rendered.seconds;
-  write_png(options.output, rendered.image);
+  write_whole(options.output, [&](const std::string& path) { write_png(path, rendered.image); });
 
   if (options.compare) {
     const Scene<T> second_scene = world.make_scene(*options.compare);
@@ -94,14 +112,17 @@ int run_in(const Options& options, const SceneDescription& description) {
     report.compare_kernel = options.compare;
     report.compare = count_differences(rendered.hits, second);
     report.diff_output = options.diff_output;
-    write_png(options.diff_output, difference_image(rendered.image, rendered.hits, second));
+    const Image difference = difference_image(rendered.image, rendered.hits, second);
+    write_whole(options.diff_output, [&](const std::string& path) { write_png(path, difference); });
     if (options.arbitrate) {
       report.arbitrate =
           arbitrate(world, camera, rendered.hits, second, settings.show_progress);
     }
   }
   std::fputs(summary(report).c_str(), stdout);
-  if (options.stats_file) write_stats(*options.stats_file, report);
+  if (options.stats_file) {
+    write_whole(*options.stats_file, [&](const std::string& path) { write_stats(path, report); });
+  }
   return 0;
 }
 
