@@ -411,7 +411,7 @@ TEST_CASE("cast: an interrupted render leaves no output file, partial or not", "
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
-    execl(RAYKIT_CAST_EXECUTABLE, RAYKIT_CAST_EXECUTABLE, mesh.c_str(), "--size", "6000x6000", "--threads",
+    execl(RAYKIT_CAST_EXECUTABLE, RAYKIT_CAST_EXECUTABLE, mesh.c_str(), "--size", "3000x3000", "--threads",
           "1", "--stats", (folder / "stats.json").c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }

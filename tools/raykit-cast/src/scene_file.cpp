@@ -210,8 +210,9 @@ Json parse_file(const std::string& path) {
   }
   try {
     return Json::parse(in);
-  } catch (const Json::parse_error& error) {
-    // nlohmann's message names the byte offset ("parse error at line 3, column 7: ...").
+  } catch (const Json::exception& error) {
+    // A syntax error (nlohmann's message names the byte offset: "parse error at line 3,
+    // column 7: ...") or a number beyond double's range ("number overflow parsing '1e400'").
     throw std::runtime_error(path + ": malformed JSON: " + error.what());
   }
 }
