@@ -638,7 +638,8 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       // OpenMesh's OFF reader takes the header from the first line only.
       {"comment.off", "# a comment\nOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "must be the first line"},
       // The counts on the header's line: refused (OpenMesh's reader reads them from the data).
-      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "line 1: the vertex, face and edge counts must have their own line"},
+      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "line 1: the vertex, face and edge counts must have their own line"},
       {"magic.ply", "plx\n", "not a PLY file"},
       {"unended.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "no end_header"},
       {"type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n", "unknown property type \"float128\""},
@@ -777,7 +778,8 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
       std::ifstream statm("/proc/self/statm");
       std::size_t pages = 0;
       statm >> pages;
-      const rlim_t bytes = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{512} << 20);
+      const rlim_t page = static_cast<rlim_t>(sysconf(_SC_PAGESIZE));
+      const rlim_t bytes = static_cast<rlim_t>(pages) * page + (rlim_t{512} << 20);
       const rlimit limit{bytes, bytes};
       setrlimit(RLIMIT_AS, &limit);
     }
@@ -797,7 +799,8 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
       };
       const std::string as_double = problem(0.0), as_float = problem(0.0f);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      report += (as_float == as_double ? as_double : "float: " + as_float) + '\t' + std::to_string(seconds) + '\n';
+      report += as_float == as_double ? as_double : "float: " + as_float;
+      report += '\t' + std::to_string(seconds) + '\n';
     }
     for (std::size_t written = 0; written < report.size();) {
       const ssize_t n = write(channel[1], report.data() + written, report.size() - written);
@@ -809,12 +812,17 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
   close(channel[1]);
   std::string report;
   char buffer[4096];
-  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) report.append(buffer, static_cast<std::size_t>(n));
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) {
+    report.append(buffer, static_cast<std::size_t>(n));
+  }
   close(channel[0]);
   int status = 0;
   waitpid(child, &status, 0);
-  if (WIFSIGNALED(status)) failure = "the loading process was killed by signal " + std::to_string(WTERMSIG(status));
-  else if (WEXITSTATUS(status) != 0) failure = "the loading process exited with " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    failure = "the loading process was killed by signal " + std::to_string(WTERMSIG(status));
+  } else if (WEXITSTATUS(status) != 0) {
+    failure = "the loading process exited with " + std::to_string(WEXITSTATUS(status));
+  }
   std::vector<BoundedLoad> loads;
   std::istringstream lines(report);
   for (std::string line; std::getline(lines, line);) {

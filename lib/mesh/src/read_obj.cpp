@@ -16,7 +16,8 @@ bool is_corner(std::string_view corner) {
   std::size_t parts = 0;
   for (std::size_t start = 0;; ++parts) {
     const std::size_t slash = corner.find('/', start);
-    const std::string_view part = corner.substr(start, slash == std::string_view::npos ? slash : slash - start);
+    const std::size_t end = slash == std::string_view::npos ? corner.size() : slash;
+    const std::string_view part = corner.substr(start, end - start);
     if (parts > 0 && !part.empty() && !parse_integer(part)) return false;
     if (slash == std::string_view::npos) break;
     start = slash + 1;
@@ -58,7 +59,8 @@ MeshRecords read_obj(const std::string& path, std::string_view text) {
       for (std::size_t i = 1; i < tokens.size(); ++i) {
         const std::optional<std::int64_t> index = parse_integer(tokens[i].substr(0, tokens[i].find('/')));
         if (!index || *index == 0 || !is_corner(tokens[i])) {
-          fail(path, where() + ": " + quoted(tokens[i]) + " is not a vertex reference (v, v/vt, v//vn or v/vt/vn, v a nonzero integer)");
+          fail(path, where() + ": " + quoted(tokens[i]) +
+                         " is not a vertex reference (v, v/vt, v//vn or v/vt/vn, v a nonzero integer)");
         }
         const auto read_so_far = static_cast<std::int64_t>(records.positions.size());
         const std::int64_t resolved = *index > 0 ? *index - 1 : read_so_far + *index;

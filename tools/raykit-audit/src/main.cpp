@@ -182,7 +182,8 @@ int main(int argc, char** argv) {
   try {
     return run(options, command_line(argc, argv));
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "raykit-audit: error: out of memory (--cases or the mesh too large for this machine)\n");
+    std::fprintf(stderr, "raykit-audit: error: out of memory (--cases or the mesh too large for this "
+                         "machine)\n");
     return out_of_memory_status;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raykit-audit: error: %s\n", error.what());
