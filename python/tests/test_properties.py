@@ -13,6 +13,10 @@ from hypothesis.extra import numpy as hnp
 import raykit
 from conftest import KERNELS, octahedron
 
+# A huge float64 ray component cast to a float32 mesh's dtype overflows to inf, which numpy
+# warns about before raykit refuses it (ValueError "... is not finite").
+pytestmark = pytest.mark.filterwarnings("ignore:overflow encountered in cast:RuntimeWarning")
+
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 # The values where floating point misbehaves, and ordinary ones.
@@ -61,10 +65,10 @@ def rejected_clearly(call):
 
 @SETTINGS
 @given(vertices=arrays(st.tuples(st.integers(0, 5), st.integers(2, 4))),
-       faces=hnp.arrays(st.sampled_from([np.int64, np.int32, np.uint16, np.float64]),
-                        st.tuples(st.integers(0, 4), st.integers(2, 4)),
-                        elements=st.integers(-2, 6)))
-def test_mesh_is_built_or_refused_clearly(vertices, faces):
+       faces=hnp.arrays(np.int64, st.tuples(st.integers(0, 4), st.integers(2, 4)), elements=st.integers(-2, 6)),
+       face_dtype=st.sampled_from([np.int64, np.int32, np.uint16, np.float64]))
+def test_mesh_is_built_or_refused_clearly(vertices, faces, face_dtype):
+    faces = faces.astype(face_dtype)  # (a negative index wraps around in uint16)
     mesh = rejected_clearly(lambda: raykit.Mesh(vertices, faces))
     if mesh is not None:
         assert mesh.vertices.shape == vertices.shape and mesh.faces.shape == faces.shape
