@@ -6,7 +6,7 @@ that single ray (point): never a crash, a hang, or another exception."""
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -17,7 +17,7 @@ from conftest import KERNELS, octahedron
 # warns about before raykit refuses it (ValueError "... is not finite").
 pytestmark = pytest.mark.filterwarnings("ignore:overflow encountered in cast:RuntimeWarning")
 
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 # The values where floating point misbehaves, and ordinary ones.
 SPECIAL = [0.0, -0.0, 1.0, -1.0, 0.5, 3.0, np.nan, np.inf, -np.inf, 1e300, -1e300, 3e38, 1e-310,
@@ -57,10 +57,13 @@ MESHES = {np.dtype(dtype): raykit.Mesh(*octahedron(dtype)) for dtype in (np.floa
 def rejected_clearly(call):
     """call()'s result, or None when it raised ValueError or TypeError (anything else fails)."""
     try:
-        return call()
+        result = call()
     except (ValueError, TypeError) as error:
         assert str(error), "an error without a message"
+        event("refused")  # (--hypothesis-show-statistics counts the events)
         return None
+    event("answered")
+    return result
 
 
 @SETTINGS
@@ -82,9 +85,13 @@ def single(result, i):
 
 
 @SETTINGS
-@given(dtype=st.sampled_from([np.float32, np.float64]), origins=arrays(ray_shapes),
-       directions=arrays(ray_shapes), kernel=st.sampled_from(KERNELS), tmin=floats, tmax=floats)
-def test_queries_answer_each_ray_as_alone_or_refuse_clearly(dtype, origins, directions, kernel, tmin, tmax):
+@given(dtype=st.sampled_from([np.float32, np.float64]), shape=ray_shapes, data=st.data(),
+       kernel=st.sampled_from(KERNELS), tmin=st.one_of(st.just(0.0), floats),
+       tmax=st.one_of(st.just(np.inf), floats))
+def test_queries_answer_each_ray_as_alone_or_refuse_clearly(dtype, shape, data, kernel, tmin, tmax):
+    # Mostly origins and directions of one shape (a valid batch), else of any two.
+    origins = data.draw(arrays(st.just(shape)))
+    directions = data.draw(arrays(st.sampled_from([shape, shape, (3,)]) | ray_shapes))
     mesh = MESHES[np.dtype(dtype)]
     hits = rejected_clearly(lambda: mesh.intersect(origins, directions, kernel=kernel, tmin=tmin, tmax=tmax))
     occluded = rejected_clearly(lambda: mesh.occluded(origins, directions, kernel=kernel, tmin=tmin, tmax=tmax))
