@@ -10,7 +10,7 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -760,13 +760,15 @@ constexpr bool address_sanitizer = false;
 
 struct BoundedLoad {
   std::string problem;  // as load_problem, for float and double alike ("float: ..." otherwise)
-  double seconds = 0;   // both loads
+  double seconds = 0;   // the CPU time of both loads
 };
 
 // Loads each file as float and double in a child process whose address space may grow by
 // 512 MiB at most (not under AddressSanitizer, whose shadow memory needs terabytes of it) and
 // which a 60 s alarm ends: a regression to an unbounded reader fails here instead of swapping
-// or hanging. "" in `failure` unless the child ended abnormally.
+// or hanging. The time bound is on the child's CPU time (std::clock), so that other work on a
+// busy machine does not count; a reader that blocks instead meets the alarm. "" in `failure`
+// unless the child ended abnormally.
 std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std::string& failure) {
   int channel[2];
   REQUIRE(pipe(channel) == 0);
@@ -786,7 +788,7 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
     alarm(60);
     std::string report;
     for (const std::string& path : paths) {
-      const auto start = std::chrono::steady_clock::now();
+      const std::clock_t start = std::clock();
       const auto problem = [&](auto precision) {
         try {
           (void)raykit::load_mesh_with_report<decltype(precision)>(path);
@@ -798,7 +800,7 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
         }
       };
       const std::string as_double = problem(0.0), as_float = problem(0.0f);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
       report += as_float == as_double ? as_double : "float: " + as_float;
       report += '\t' + std::to_string(seconds) + '\n';
     }
@@ -841,7 +843,7 @@ TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", 
   struct Case {
     std::string path;
     const char* problem;
-    double seconds;  // the bound (generous: sanitizer builds, a busy machine)
+    double seconds;  // the bound on CPU seconds (generous: sanitizer builds)
   };
   const std::string hostile = std::string(RAYKIT_TEST_SOURCE_DIR) + "/data/hostile/";
   std::string usemtl = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
@@ -872,7 +874,7 @@ TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", 
   CHECK(failure == "");
   REQUIRE(loads.size() == cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    INFO(cases[i].path << ": " << loads[i].problem << " in " << loads[i].seconds << " s");
+    INFO(cases[i].path << ": " << loads[i].problem << " in " << loads[i].seconds << " CPU s");
     CHECK(contains(loads[i].problem, cases[i].problem));
     CHECK(loads[i].seconds < cases[i].seconds);
   }
