@@ -4,8 +4,13 @@
 // demo meshes, the glmark2 bunny, the assimp-testmodels corpus; fetched by tools/fetch-*.sh).
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -632,8 +637,9 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       {"none.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
       // OpenMesh's OFF reader takes the header from the first line only.
       {"comment.off", "# a comment\nOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "must be the first line"},
-      // The counts on the header's line: OpenMesh's reader then reads a vertex as counts.
-      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "OpenMesh's off reader reads"},
+      // The counts on the header's line: refused (OpenMesh's reader reads them from the data).
+      {"one_line.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "line 1: the vertex, face and edge counts must have their own line"},
       {"magic.ply", "plx\n", "not a PLY file"},
       {"unended.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "no end_header"},
       {"type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\nend_header\n", "unknown property type \"float128\""},
@@ -733,6 +739,145 @@ TEST_CASE("mesh: malformed OM files never reach OpenMesh's assertions", "[specia
   WARN("single-byte corruptions of a " << om.size() << "-byte OM file:" << summary.str());
   CHECK(outcomes["loaded"] > 0);
   CHECK(outcomes.size() > 3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// [special]: hostile files, bounded in time and memory
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool address_sanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool address_sanitizer = true;
+#else
+constexpr bool address_sanitizer = false;
+#endif
+#else
+constexpr bool address_sanitizer = false;
+#endif
+
+struct BoundedLoad {
+  std::string problem;  // as load_problem, for float and double alike ("float: ..." otherwise)
+  double seconds = 0;   // the CPU time of both loads
+};
+
+// Loads each file as float and double in a child process whose address space may grow by
+// 512 MiB at most (not under AddressSanitizer, whose shadow memory needs terabytes of it) and
+// which a 60 s alarm ends: a regression to an unbounded reader fails here instead of swapping
+// or hanging. The time bound is on the child's CPU time (std::clock), so that other work on a
+// busy machine does not count; a reader that blocks instead meets the alarm. "" in `failure`
+// unless the child ended abnormally.
+std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std::string& failure) {
+  int channel[2];
+  REQUIRE(pipe(channel) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    close(channel[0]);
+    if (!address_sanitizer) {
+      std::ifstream statm("/proc/self/statm");
+      std::size_t pages = 0;
+      statm >> pages;
+      const rlim_t page = static_cast<rlim_t>(sysconf(_SC_PAGESIZE));
+      const rlim_t bytes = static_cast<rlim_t>(pages) * page + (rlim_t{512} << 20);
+      const rlimit limit{bytes, bytes};
+      setrlimit(RLIMIT_AS, &limit);
+    }
+    alarm(60);
+    std::string report;
+    for (const std::string& path : paths) {
+      const std::clock_t start = std::clock();
+      const auto problem = [&](auto precision) {
+        try {
+          (void)raykit::load_mesh_with_report<decltype(precision)>(path);
+          return std::string("(loaded)");
+        } catch (const MeshError& error) {
+          return error.problem();
+        } catch (const std::exception& error) {
+          return std::string("not a MeshError: ") + error.what();
+        }
+      };
+      const std::string as_double = problem(0.0), as_float = problem(0.0f);
+      const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+      report += as_float == as_double ? as_double : "float: " + as_float;
+      report += '\t' + std::to_string(seconds) + '\n';
+    }
+    for (std::size_t written = 0; written < report.size();) {
+      const ssize_t n = write(channel[1], report.data() + written, report.size() - written);
+      if (n <= 0) _exit(2);
+      written += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(channel[1]);
+  std::string report;
+  char buffer[4096];
+  for (ssize_t n; (n = read(channel[0], buffer, sizeof buffer)) > 0;) {
+    report.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (WIFSIGNALED(status)) {
+    failure = "the loading process was killed by signal " + std::to_string(WTERMSIG(status));
+  } else if (WEXITSTATUS(status) != 0) {
+    failure = "the loading process exited with " + std::to_string(WEXITSTATUS(status));
+  }
+  std::vector<BoundedLoad> loads;
+  std::istringstream lines(report);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t tab = line.rfind('\t');
+    loads.push_back({line.substr(0, tab), std::stod(line.substr(tab + 1))});
+  }
+  return loads;
+}
+
+}  // namespace
+
+// The hostile files of tests/data/hostile (README there): each announces far more than it
+// holds, or makes a reader loop or read without end; each must be refused with its message
+// within milliseconds and megabytes. Two more are written here, too large to commit.
+TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", "[special]") {
+  struct Case {
+    std::string path;
+    const char* problem;
+    double seconds;  // the bound on CPU seconds (generous: sanitizer builds)
+  };
+  const std::string hostile = std::string(RAYKIT_TEST_SOURCE_DIR) + "/data/hostile/";
+  std::string usemtl = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int m = 0; m < 65536; ++m) usemtl += "usemtl undefined_" + std::to_string(m) + "\nf 1 2 3\n";
+  const std::vector<Case> cases{
+      {hostile + "off-counts-on-header-line.off",
+       "line 1: the vertex, face and edge counts must have their own line, after \"OFF\"", 2},
+      {hostile + "ply-element-without-properties.ply",
+       "the header announces 1000000000000000 records of element \"junk\", which has no properties", 2},
+      {hostile + "ply-element-without-properties-binary.ply",
+       "the header announces 1000000000000000 records of element \"junk\", which has no properties", 2},
+      {hostile + "ply-many-elements-without-properties.ply",
+       "the header announces 1000000000 records of element \"e0\", which has no properties", 2},
+      {hostile + "ply-count-beyond-file-binary.ply",
+       "the file ends in element \"vertex\": the header announces 1000000000 records of at least 12 "
+       "bytes, and 49 bytes follow", 2},
+      {hostile + "obj-material-library-device.obj", "line 1: the material library \"../../", 2},
+      {hostile + "obj-corner-of-many-slashes.obj", "line 4: \"1////", 2},
+      {scratch().write("slashes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1" + std::string(600000, '/') + " 2 3\n"),
+       "is not a vertex reference (v, v/vt, v//vn or v/vt/vn", 5},
+      // 64k distinct undefined materials: OpenMesh logs one line each, collected in linear time.
+      {scratch().write("usemtl.obj", usemtl), "(loaded)", 5},
+  };
+  std::vector<std::string> paths;
+  for (const Case& c : cases) paths.push_back(c.path);
+  std::string failure;
+  const std::vector<BoundedLoad> loads = load_bounded(paths, failure);
+  CHECK(failure == "");
+  REQUIRE(loads.size() == cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    INFO(cases[i].path << ": " << loads[i].problem << " in " << loads[i].seconds << " CPU s");
+    CHECK(contains(loads[i].problem, cases[i].problem));
+    CHECK(loads[i].seconds < cases[i].seconds);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
