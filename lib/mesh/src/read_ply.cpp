@@ -292,6 +292,8 @@ MeshRecords read_ply(const std::string& path, std::string_view bytes) {
         }
         const double signed_length = values.next(*property.count_type, where());
         if (signed_length < 0) fail(path, where() + ": a negative list length");
+        // A float-typed length beyond 2^62 (or NaN) has no integer to convert to: no file holds it.
+        if (!(signed_length < 0x1p62)) fail(path, where() + ": a list length beyond any file");
         const auto length = static_cast<std::uint64_t>(signed_length);
         if (faces && p == indices && length < 3) {
           fail(path, "face " + std::to_string(i) + ": a face needs at least three vertices");
@@ -299,7 +301,8 @@ MeshRecords read_ply(const std::string& path, std::string_view bytes) {
         for (std::uint64_t item = 0; item < length; ++item) {
           const double value = values.next(property.type, where());
           if (faces && p == indices) {
-            if (!(value >= 0) || value != std::floor(value)) {
+            // A float-typed index beyond 2^62 is no index either (and has no int64 to convert to).
+            if (!(value >= 0) || value != std::floor(value) || value >= 0x1p62) {
               fail(path, "face " + std::to_string(i) + ": vertex index " + std::to_string(value) + " is not an index");
             }
             records.corners.push_back(static_cast<std::int64_t>(value));
