@@ -373,6 +373,21 @@ void run_family(Inputs& in, int mode, Tally& tally) {
   }
 }
 
+// The semi-static filters' error analysis in exact rationals (docs/proofs/edge-filter.md):
+// u = 2^-53, gamma_n = n u / (1 - n u), and the smallest integer c whose computed bound
+// fl(fl(fl(x y) z) * c u) >= c u (1 - u)^3 x y z exceeds K x y z plus the 0.9 u x y z that covers
+// the products' underflow.
+mpq_class unit_roundoff() { return rational(0x1p-53); }
+mpq_class gamma_n(int n) {
+  const mpq_class u = unit_roundoff();
+  return n * u / (1 - n * u);
+}
+mpz_class smallest_filter_constant(const mpq_class& K) {
+  const mpq_class u = unit_roundoff();
+  const mpq_class needed = (K + mpq_class(9, 10) * u) / (u * (1 - u) * (1 - u) * (1 - u));
+  return (needed.get_num() + needed.get_den() - 1) / needed.get_den();  // ceil
+}
+
 }  // namespace
 
 TEST_CASE("every predicate agrees with GMP on random and exactly or nearly degenerate inputs", "[oracle]") {
@@ -466,12 +481,10 @@ TEST_CASE("the semi-static constant 43 covers the gamma_7 bound", "[unit]") {
   // (|A| <= |A~| / (1 - u)) K = 6 gamma_7 / (1 - u)^2 in units of m_d m^2. The computed bound
   // fl(fl(fl(m_d m) m) * c u) is at least c u (1 - u)^3 m_d m^2; it must exceed K m_d m^2 plus
   // the 0.9 u m_d m^2 that covers the products' underflow.
-  const mpq_class u = rational(0x1p-53);
-  const auto gamma = [&](int n) { return mpq_class(n * u / (1 - n * u)); };
-  const mpq_class K = 6 * gamma(7) / ((1 - u) * (1 - u));
+  const mpq_class u = unit_roundoff();
+  const mpq_class K = 6 * gamma_n(7) / ((1 - u) * (1 - u));
   CHECK(K < 42 * u * (1 + 10 * u));
-  const mpq_class needed = (K + mpq_class(9, 10) * u) / (u * (1 - u) * (1 - u) * (1 - u));
-  const mpz_class smallest = (needed.get_num() + needed.get_den() - 1) / needed.get_den();  // ceil
+  const mpz_class smallest = smallest_filter_constant(K);
   INFO("smallest integer constant: " << smallest.get_str());
   CHECK(smallest <= 43);
   CHECK(ea::edge_filter_constant >= smallest.get_d());
@@ -491,12 +504,10 @@ TEST_CASE("the semi-static constant 49 covers the gamma_8 bound", "[unit]") {
   // the cross product's subtraction, a product, two additions), so with the computed
   // differences K = 6 gamma_8 / (1 - u)^3 in units of e^2 m; the computed bound
   // fl(fl(fl(e e) m) * c u) >= c u (1 - u)^3 e^2 m must exceed K e^2 m + 0.9 u e^2 m.
-  const mpq_class u = rational(0x1p-53);
-  const mpq_class gamma8 = 8 * u / (1 - 8 * u);
-  const mpq_class K = 6 * gamma8 / ((1 - u) * (1 - u) * (1 - u));
+  const mpq_class u = unit_roundoff();
+  const mpq_class K = 6 * gamma_n(8) / ((1 - u) * (1 - u) * (1 - u));
   CHECK(K < 48 * u * (1 + 12 * u));
-  const mpq_class needed = (K + mpq_class(9, 10) * u) / (u * (1 - u) * (1 - u) * (1 - u));
-  const mpz_class smallest = (needed.get_num() + needed.get_den() - 1) / needed.get_den();  // ceil
+  const mpz_class smallest = smallest_filter_constant(K);
   INFO("smallest integer constant: " << smallest.get_str());
   CHECK(smallest <= 49);
   CHECK(ea::plane_numerator_filter_constant >= smallest.get_d());

@@ -376,6 +376,15 @@ namespace detail {
   const double AB_max = A_max > B_max ? A_max : B_max;
   return AB_max > C_max ? AB_max : C_max;
 }
+// A = a - o, B = b - o, C = c - o (each rounded once) and m, the largest |component| of the three:
+// what both semi-static triangle filters start from.
+struct RelativeVertices {
+  Vec3<double> A, B, C;
+  double m;
+  [[gnu::always_inline]] RelativeVertices(const Vec3<double>& o, const Vec3<double>& a, const Vec3<double>& b,
+                                          const Vec3<double>& c) noexcept
+      : A(a - o), B(b - o), C(c - o), m(largest_magnitude(A, B, C)) {}
+};
 }  // namespace detail
 
 // The three edge functions of the ray (o, d) against triangle abc:
@@ -406,17 +415,17 @@ inline constexpr double edge_filter_constant = 43;
 [[gnu::always_inline]] [[nodiscard]] inline EdgeSigns ray_triangle_edge_signs(const Vec3<double>& o, const Vec3<double>& d,
                                                        const Vec3<double>& a, const Vec3<double>& b,
                                                        const Vec3<double>& c) noexcept {
-  const Vec3<double> A = a - o;
-  const Vec3<double> B = b - o;
-  const Vec3<double> C = c - o;
+  const detail::RelativeVertices relative(o, a, b, c);
+  const Vec3<double>& A = relative.A;
+  const Vec3<double>& B = relative.B;
+  const Vec3<double>& C = relative.C;
+  const double m = relative.m;
   const Vec3<double> P = cross(d, A);
   const Vec3<double> Q = cross(d, B);
   const double W = dot(B, P);
   const double V = -dot(C, P);
   const double U = dot(C, Q);
-  const double d_max = detail::largest_magnitude(d);
-  const double m = detail::largest_magnitude(A, B, C);
-  const double d_m = d_max * m;
+  const double d_m = detail::largest_magnitude(d) * m;
   const double d_m_m = d_m * m;
   // False for NaN too (every comparison with NaN is false).
   const bool in_range = d_m >= 0x1p-900 && d_m_m >= 0x1p-900 && d_m <= 0x1p1000 && d_m_m <= 0x1p1000;
@@ -461,13 +470,14 @@ struct PlaneCrossingValues {
 [[gnu::always_inline]] [[nodiscard]] inline PlaneCrossingValues plane_crossing_values(const Vec3<double>& o, const Vec3<double>& d,
                                                                const Vec3<double>& a, const Vec3<double>& b,
                                                                const Vec3<double>& c) noexcept {
-  const Vec3<double> A = a - o;
-  const Vec3<double> B = b - o;
-  const Vec3<double> C = c - o;
+  const detail::RelativeVertices relative(o, a, b, c);
+  const Vec3<double>& A = relative.A;
+  const Vec3<double>& B = relative.B;
+  const Vec3<double>& C = relative.C;
+  const double m = relative.m;
   const Vec3<double> edge_bc = c - b;
   const Vec3<double> edge_ca = a - c;
   const Vec3<double> edge_ab = b - a;
-  const double m = detail::largest_magnitude(A, B, C);
   const double e = detail::largest_magnitude(edge_bc, edge_ca, edge_ab);
   const double d_m = detail::largest_magnitude(d) * m;
   const double d_m_e = d_m * e;

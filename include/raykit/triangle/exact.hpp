@@ -293,6 +293,28 @@ template <class T>
   return {std::max(lower_t, tmin), std::min(upper_t, tmax)};
 }
 
+// The two stages every exact-method entry point runs. decided_hit: the decision of a hit (none
+// for a miss) with the widened inputs it was made on; constructed_hit: its t and barycentrics.
+struct DecidedHit {
+  ExactInput in;
+  ExactDecision decision;
+};
+
+template <class T>
+[[nodiscard]] std::optional<DecidedHit> decided_hit(const Ray<T>& ray, const Triangle<T>& tri, Cull cull) noexcept {
+  if (!exactly_testable(ray, tri)) return std::nullopt;
+  const ExactInput in = widen_exactly(ray, tri);
+  const ExactDecision decision = decide_exact(in, cull);
+  if (decision.relation == TriangleRelation::miss) return std::nullopt;
+  return DecidedHit{in, decision};
+}
+
+template <class T>
+[[nodiscard]] TriangleHit<T> constructed_hit(const ExactInput& in, const ExactDecision& decision) noexcept {
+  if (decision.relation == TriangleRelation::coplanar) return coplanar_hit<T>(in, decision.coplanar);
+  return plane_crossing_hit<T>(in, decision.signs, decision.values);
+}
+
 }  // namespace detail
 
 // A hit of the exact method, decided but not yet constructed: its exact t* and the t that
@@ -313,19 +335,11 @@ struct ExactCandidate {
 template <class T>
 [[nodiscard]] std::optional<ExactCandidate<T>> decide(const Ray<T>& ray, const Triangle<T>& tri, exact_t,
                                                       Cull cull = Cull::none) noexcept {
-  if (!detail::exactly_testable(ray, tri)) return std::nullopt;
-  const detail::ExactInput in = detail::widen_exactly(ray, tri);
-  const detail::ExactDecision decision = detail::decide_exact(in, cull);
-  switch (decision.relation) {
-    case TriangleRelation::miss:
-      return std::nullopt;
-    case TriangleRelation::coplanar:
-      return ExactCandidate<T>{ray.tmin, ray.tmax, decision};
-    default: {
-      const std::array<T, 2> enclosure = detail::parameter_enclosure<T>(in, decision.values);
-      return ExactCandidate<T>{enclosure[0], enclosure[1], decision};
-    }
-  }
+  const std::optional<detail::DecidedHit> hit = detail::decided_hit(ray, tri, cull);
+  if (!hit) return std::nullopt;
+  if (hit->decision.relation == TriangleRelation::coplanar) return ExactCandidate<T>{ray.tmin, ray.tmax, hit->decision};
+  const std::array<T, 2> enclosure = detail::parameter_enclosure<T>(hit->in, hit->decision.values);
+  return ExactCandidate<T>{enclosure[0], enclosure[1], hit->decision};
 }
 
 // The hit intersect(ray, tri, exact) returns, bit for bit, for a candidate decide gave for the
@@ -333,9 +347,7 @@ template <class T>
 template <class T>
 [[nodiscard]] TriangleHit<T> finalize(const Ray<T>& ray, const Triangle<T>& tri,
                                       const ExactCandidate<T>& candidate) noexcept {
-  const detail::ExactInput in = detail::widen_exactly(ray, tri);
-  if (candidate.decision.relation == TriangleRelation::coplanar) return detail::coplanar_hit<T>(in, candidate.decision.coplanar);
-  return detail::plane_crossing_hit<T>(in, candidate.decision.signs, candidate.decision.values);
+  return detail::constructed_hit<T>(detail::widen_exactly(ray, tri), candidate.decision);
 }
 
 // Where the ray first meets the triangle within [tmin, tmax], decided exactly (TriangleRelation).
@@ -355,17 +367,9 @@ template <class T>
 template <class T>
 [[nodiscard]] std::optional<TriangleHit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri,
                                                       exact_t, Cull cull = Cull::none) noexcept {
-  if (!detail::exactly_testable(ray, tri)) return std::nullopt;
-  const detail::ExactInput in = detail::widen_exactly(ray, tri);
-  const detail::ExactDecision decision = detail::decide_exact(in, cull);
-  switch (decision.relation) {
-    case TriangleRelation::miss:
-      return std::nullopt;
-    case TriangleRelation::coplanar:
-      return detail::coplanar_hit<T>(in, decision.coplanar);
-    default:
-      return detail::plane_crossing_hit<T>(in, decision.signs, decision.values);
-  }
+  const std::optional<detail::DecidedHit> hit = detail::decided_hit(ray, tri, cull);
+  if (!hit) return std::nullopt;
+  return detail::constructed_hit<T>(hit->in, hit->decision);
 }
 
 }  // namespace raykit
