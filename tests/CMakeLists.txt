@@ -136,6 +136,9 @@ if(TARGET raykit::scene)
   find_package(embree 3.13 REQUIRED CONFIG)  # imported targets are per directory
   target_link_libraries(scene_test PRIVATE raykit::scene embree)
   target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
+  # The traversal's float ray against an emulation of Embree's box test (lib/scene/src).
+  target_link_libraries(scene_embree_space_test PRIVATE raykit::scene embree)
+  target_include_directories(scene_embree_space_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
   # [mesh]: the scene on real meshes (load_mesh), arbitrated by the CGAL oracle; its data comes
   # from the fixtures of the [watertight] and [mesh] suites above.
   target_link_libraries(scene_mesh_test PRIVATE raykit::scene raykit::mesh raykit::oracle)

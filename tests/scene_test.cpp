@@ -3,8 +3,9 @@
 //   - on a scene of meshes (cube, tetrahedra, an icosphere with vertex normals), spheres, planes
 //     and polygons, in three layouts (compact; with a patch of tiny triangles far from the rest;
 //     sparse: the cube, a sphere, a plane and the far patch), with thousands of seeded rays of
-//     nine families (random, aimed at vertices, aimed at edges, grazing and coplanar, starting
-//     inside, bounded and unbounded ranges, far-away origins, axis-aligned, at the far patch):
+//     ten families (random, aimed at vertices, aimed at edges, grazing and coplanar, starting
+//     inside, bounded and unbounded ranges, far-away origins, axis-aligned, at the far patch,
+//     tangent to primitive boxes: in a box face's plane or along its edge, near and far):
 //     with exact and exact_half_open, intersect equals a brute-force loop over every primitive
 //     with the same raykit routine (the same t to the bit, the same geometry and primitive under
 //     the tie rule, the same barycentrics), occluded is true iff the brute force finds a hit,
@@ -217,10 +218,11 @@ struct TestScene {
 
 // ---- rays ------------------------------------------------------------------------------------
 
-enum class Family { random, vertices, edges, grazing, inside, bounded, far_origin, axis_aligned, far_patch };
+enum class Family { random, vertices, edges, grazing, inside, bounded, far_origin, axis_aligned, far_patch, box_tangent };
 constexpr Family families[] = {Family::random,  Family::vertices,   Family::edges,
                                Family::grazing, Family::inside,     Family::bounded,
-                               Family::far_origin, Family::axis_aligned, Family::far_patch};
+                               Family::far_origin, Family::axis_aligned, Family::far_patch,
+                               Family::box_tangent};
 
 const char* family_name(Family family) {
   switch (family) {
@@ -233,6 +235,7 @@ const char* family_name(Family family) {
     case Family::far_origin: return "far-away origins";
     case Family::axis_aligned: return "axis-aligned";
     case Family::far_patch: return "at the far patch";
+    case Family::box_tangent: return "tangent to primitive boxes";
   }
   return "?";
 }
@@ -261,6 +264,15 @@ Vec3<double> point_in(Random& random, const raykit::Triangle<T>& tri) {
   }
   const Vec3<double> a = raykit::convert<double>(tri.a);
   return a + u * (raykit::convert<double>(tri.b) - a) + v * (raykit::convert<double>(tri.c) - a);
+}
+
+template <class T>
+T& component(Vec3<T>& v, int axis) {
+  return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+template <class T>
+T component(const Vec3<T>& v, int axis) {
+  return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
 }
 
 template <class T>
@@ -361,6 +373,44 @@ Ray<T> make_ray(const TestScene<T>& test, Family family, Random& random) {
                                     ? raykit::convert<double>(target) + (20 * h) * (random_point<T>(random, 1) + Vec3<double>{0, 0, 1.5})
                                     : outside;
       return toward(from, target);
+    }
+    case Family::box_tangent: {
+      // In the plane of a face of a primitive's bounding box (or along an edge of it), through a
+      // corner of the box, a vertex on that face or the point where a sphere touches it, from
+      // near and far: where Embree's box test has no room but the pad
+      // (docs/proofs/embree-traversal.md#embrees-box-test).
+      Vec3<T> lo, hi, target;
+      const bool sphere = random.chance(0.2);
+      const bool far = !sphere && random.chance(0.2) && !test.far_triangles.empty();
+      if (sphere) {
+        const raykit::Sphere<T>& ball = test.spheres[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(test.spheres.size()) - 1))];
+        const Vec3<T> r{ball.radius, ball.radius, ball.radius};
+        lo = ball.center - r;
+        hi = ball.center + r;
+        target = ball.center;
+      } else {
+        const raykit::Triangle<T> tri = pick(random, far ? test.far_triangles : test.triangles);
+        for (int axis = 0; axis < 3; ++axis) {
+          component(lo, axis) = std::min({component(tri.a, axis), component(tri.b, axis), component(tri.c, axis)});
+          component(hi, axis) = std::max({component(tri.a, axis), component(tri.b, axis), component(tri.c, axis)});
+        }
+        target = random.chance(0.5) ? tri.a : random.chance(0.5) ? tri.b : tri.c;
+      }
+      Vec3<T> dir{static_cast<T>(random.uniform(-1, 1)), static_cast<T>(random.uniform(-1, 1)), static_cast<T>(random.uniform(-1, 1))};
+      const int first = static_cast<int>(random.integer(0, 2));
+      const int faces = random.chance(0.3) ? 2 : 1;  // a face's plane, or an edge's line
+      const T slopes[] = {T(0), std::numeric_limits<T>::denorm_min(), T(1e-20), T(1e-6)};
+      for (int k = 0; k < faces; ++k) {
+        const int axis = (first + k) % 3;
+        component(target, axis) = random.chance(0.5) ? component(hi, axis) : component(lo, axis);
+        component(dir, axis) = slopes[random.integer(0, 3)] * static_cast<T>(random.sign());
+      }
+      if (!sphere && random.chance(0.3)) target = random.chance(0.5) ? lo : hi;  // a corner of the box
+      T& free = component(dir, (first + faces) % 3);
+      if (std::abs(free) < T(0.1)) free = T(1);
+      const double distances[] = {0.5, 4, 1e3, std::is_same_v<T, float> ? 1e5 : 1e9};
+      // a zero component of dir leaves the origin exactly in the face's plane
+      return Ray<T>{target - static_cast<T>(distances[random.integer(0, 3)] * random.uniform(0.5, 1.5)) * dir, dir};
     }
   }
   return Ray<T>{};

@@ -1,5 +1,5 @@
 // raykit::scene internals — Embree's float world and the float ray (the argument is in
-// embree_space.hpp).
+// docs/proofs/embree-traversal.md).
 #include "embree_space.hpp"
 
 #include <algorithm>
@@ -179,11 +179,11 @@ EmbreeSpace::EmbreeSpace(const Box& scene_box) noexcept {
   const Vec3<double> extent = local_.hi - local_.lo;
   const double size = largest_magnitude(extent) + std::max(largest_magnitude(local_.lo),
                                                            largest_magnitude(local_.hi));  // E + M
-  pad_ = 0x1p-20 * size + 0x1p-126;
+  pad_ = 0x1p-19 * size + 0x1p-126;
   margin_ = 0x1p-22 * size + 0x1p-126;
   tolerance_ = 0x1p-30 * size;
   // The region a relevant point can lie in: the scene box grown by the pad (a hit point up to
-  // pad / 2 beyond its primitive counts, see embree_space.hpp).
+  // pad / 2 beyond its primitive counts, docs/proofs/embree-traversal.md#relevant-points).
   region_ = outward(inflated(scene_box, times_power_of_two(pad_, -exponent_)));
   region_centred_ = outward(centred(region_, center_));
   region_local_ = {scaled(region_centred_.lo, exponent_), scaled(region_centred_.hi, exponent_)};

@@ -2,62 +2,17 @@
 //
 // Embree traverses its BVH in float. raykit decides every hit on the caller's own ray (float or
 // double) in the callbacks, so Embree only has to *visit* every primitive the caller's ray can
-// hit. This file makes that provable: the boxes Embree sees are padded, and the float ray Embree
-// traverses stays within a fraction of that padding of the caller's ray wherever the caller's
-// ray is inside the scene.
-//
-// Embree space. A world point x (double; a float scene widened exactly) maps to
-// X = (x - c) 2^e, with c the centre of the scene's bounding box B (any double: it is a chosen
-// origin, not a computed quantity) and e chosen so that the largest |X| over B lies in
-// [1/2, 1). Write L for B in Embree space, E for L's largest extent and M for its largest
-// |coordinate| (E <= 2M, both about 1). Translating first makes M about the scene's size rather
-// than its distance from the world origin, so the padding is relative to the scene's own size.
-//
-// The padding. Every primitive box (double, exact or rounded outward) is converted to Embree
-// space, padded by  pad = 2^-20 (E + M) + 2^-126  and rounded outward to float (the double
-// roundings of x - c and of the padding, relative 2^-52, only eat into the margins below).
-//
-// Relevant points. The scene must visit a primitive for every point P = o + t d of the caller's
-// ray, t in [tmin, tmax], that lies within pad / 2 of the primitive's box (in Embree space):
-// points inside it (the exact methods' hits) and a little beyond (the fast methods' hits that
-// rounding put just outside their primitive). All lie in the region R = B grown by the pad.
-//
-// The float ray. For a caller's ray o + t d, t in [tmin, tmax] (valid, converted exactly to
-// double):
-//  1. Clip: [t_in, t_out] = the slab interval of the line and R, intersected with [tmin, tmax].
-//     Each slab bound x = fl(fl(b - o) / d) is within 2.0001 u |x| + 2^-1075 of (b - o) / d
-//     (u = 2^-53); widen_down moves it outward by 8u |x| + 2^-1072, so every t with o + t d in R
-//     lies in [t_in, t_out]. An empty interval: no relevant point, only planes can be hit.
-//  2. Start: t0 = t_in, held as an unevaluated double pair (hi + lo). O = (o + t0 d - c) 2^e is
-//     computed to within 2^-30 (E + M) plus one rounding to double (two fma, or an exact
-//     expansion, raykit/exact/expansion.hpp, when the fma's error bound is larger), then
-//     rounded to float: the Embree origin o_f, with, per component,
-//         |o_f - O| <= eps_o = 2^-24 |o_f| (1 + 2^-28) + 2^-30 (E + M) + 2^-149.
-//     o_f is accepted when it lies in R (in Embree space) inflated by delta = 2^-22 (E + M). It
-//     is not when o is so far away (about 2^28 scene sizes) that t_in's rounding moves
-//     o + t_in d farther than delta: then t0.lo grows by the entry parameter (rounded down) of
-//     the line from that rounded point into R inflated by delta/2 plus twice the point's
-//     rounding, which shrinks the distance by about 2^-48 per step and never passes a point of
-//     R (the inflation exceeds the rounding), so t >= t0 still holds for every relevant t.
-//  3. Direction: D = d 2^k (exact), k making max |D| lie in [1, 2); the Embree direction is
-//     d_f = float(D), |d_f - D| <= 2^-24 |D| + 2^-150.  Embree's parameter is
-//         s = (t - t0) 2^(e - k),   so that   O + s D = (o + t d - c) 2^e   exactly.
-//     tnear = 0 (s >= 0 for every relevant t, by steps 1-2), tfar = the float rounded up from
-//     s(t_out), later from s of the best hit so far (EmbreeRay::far_parameter, with margins).
-//  The bound. Let P = (o + t d - c) 2^e be relevant, t in [t0, t_out]. P and o_f both lie in R
-//  inflated by delta, so |s D_x| = |P_x - O_x| <= E + 2 pad + delta + eps_o for every axis, and
-//  |s| <= the same (max |D| >= 1); the float ray's point at the same s satisfies, per component,
-//     |o_f + s d_f - P| <= eps_o + 2^-24 |s D_x| + 2^-150 |s|
-//                       <= 2^-24 (M + pad + delta) + 2^-30 (E + M) + 2^-24 (E + 2 pad + delta)
-//                          + 2^-146
-//                       <= 2^-24 (E + M) (1 + 2^-5) + 2^-146  <  pad / 8
-//  (|o_f| <= M + pad + delta). So at parameter s the float ray is within pad / 2 + pad / 8 of
-//  the primitive's box, inside the padded box with a margin of 3/8 pad for Embree's own
-//  rounding in its (robust, RTC_SCENE_FLAG_ROBUST) box tests, and s lies in [tnear, tfar]:
-//  Embree visits the box, and so every ancestor of it.
-//  A ray for which the construction fails (an overflow in the slab or in O: only for
-//  coordinates near double's range, or no convergence) is answered by testing every primitive
-//  (status brute_force), which is slower and gives the same answers.
+// hit. The contract, proven in docs/proofs/embree-traversal.md:
+//   - Embree space: a world point x maps to X = (x - c) 2^e, c the centre of the scene's box B, e
+//     making its largest |X| lie in [1/2, 1); E and M are the largest extent and |coordinate| of
+//     B there. Every primitive box is padded by pad = 2^-19 (E + M) + 2^-126 and rounded outward.
+//   - For every point P = o + t d of a valid caller's ray within pad / 2 of a primitive's box, the
+//     float ray (o_f, d_f; tnear 0, tfar from far_parameter) is within pad / 16 of P at Embree's
+//     parameter s of t, and passes the box test Embree runs on user geometry (its non-robust
+//     one, reciprocal direction included) for that box and every box containing it: Embree
+//     visits the primitive.
+//   - A ray for which the construction fails (coordinates near double's range) gets status
+//     brute_force: the caller tests every primitive, with the same answers.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -108,6 +63,7 @@ class EmbreeSpace {
   [[nodiscard]] EmbreeRay ray(const Ray<double>& ray) const noexcept;
 
   [[nodiscard]] double pad() const noexcept { return pad_; }
+  [[nodiscard]] int exponent() const noexcept { return exponent_; }  // e
 
  private:
   Vec3<double> center_{};  // c

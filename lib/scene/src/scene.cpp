@@ -13,7 +13,7 @@
 // tfar only steers the traversal: after an accepted hit it becomes an upper bound (rounded up,
 // with margins: EmbreeRay::far_parameter, search_bound) of the parameters at which any
 // primitive could still produce a hit at a t <= the best t, so ties are still visited and
-// resolved by the smaller (geometry, primitive). embree_space.hpp proves that the float ray
+// resolved by the smaller (geometry, primitive). docs/proofs/embree-traversal.md proves that the float ray
 // visits every primitive the caller's ray can hit.
 #include "raykit/scene.hpp"
 
@@ -48,7 +48,7 @@ namespace {
 // The upper bound of the caller's parameters still worth visiting after a best hit at t. A
 // competitor that can still win returns t' <= t, or, for the exact methods' triangles, t' within
 // the near window of t (16 ulp, closest_hit.hpp). It either has its point o + t' d within pad / 2
-// of its primitive (then s(t') <= s(t + window) suffices, embree_space.hpp) or, for the exact
+// of its primitive (then s(t') <= s(t + window) suffices, docs/proofs/embree-traversal.md) or, for the exact
 // methods, has its exact parameter within 2.5 ulp of t': 2^-17 (float) and 2^-46 (double)
 // relative are at least 32 ulp, more than the window, those 2.5 ulp and 8 ulp of margin; 4 of
 // T's smallest subnormals cover the ulp of a t near zero.
@@ -268,6 +268,8 @@ struct Scene<T>::Impl {
       embree_scene.reset(rtcNewScene(device.get()));
       device.check("rtcNewScene");
       const RTCScene scene = embree_scene.get();
+      // Robust: embree_native's triangles get Embree's watertight test. User geometry is
+      // traversed with the non-robust box test all the same (docs/proofs/embree-traversal.md).
       rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
       for (const auto& geometry : geometries) {
         if (geometry->kind() != PrimitiveKind::plane) attach(scene, *geometry);
@@ -326,7 +328,7 @@ struct Scene<T>::Impl {
     }
   }
 
-  // Every bounded primitive, for a ray Embree cannot be given (embree_space.hpp).
+  // Every bounded primitive, for a ray Embree cannot be given (embree_space.hpp, status brute_force).
   void brute_force(Context& context) const {
     if (kernel == Kernel::embree_native) context.shear = detail::watertight_shear(context.ray.dir);
     for (const auto& geometry : geometries) {

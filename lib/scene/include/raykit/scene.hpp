@@ -1,4 +1,4 @@
-// raykit — scenes of meshes, spheres, planes and polygons: Embree (robust BVH traversal) finds
+// raykit — scenes of meshes, spheres, planes and polygons: Embree (BVH traversal) finds
 // the candidates, raykit's routines decide the hits (DESIGN.md section 7).
 //
 // Embree types never appear here: the scene lives in lib/scene (target raykit::scene), which
@@ -10,11 +10,12 @@
 // routine of the kernel on the caller's own ray (double for Scene<double>), never on Embree's
 // float copy. Planes are unbounded: every query tests them outside Embree.
 //
-// What is guaranteed (lib/scene/src/embree_space.hpp has the proof). Primitive boxes are padded
-// by 2^-20 (E + M) in Embree's float space (the scene's box translated to its centre and scaled
-// by a power of two: E its largest extent, M its largest coordinate, both about 1), and the
-// float ray Embree traverses provably stays within an eighth of that of the caller's ray inside
-// the scene. Hence:
+// What is guaranteed (docs/proofs/embree-traversal.md has the proof). Primitive boxes are padded
+// by 2^-19 (E + M) in Embree's float space (the scene's box translated to its centre and scaled
+// by a power of two: E its largest extent, M its largest coordinate, both about 1), the float
+// ray Embree traverses provably stays within a sixteenth of that of the caller's ray inside the
+// scene, and the rest of the pad covers the rounding of the box test Embree runs on user
+// geometry (its non-robust one, whatever RTC_SCENE_FLAG_ROBUST says). Hence:
 //   - exact, exact_half_open: intersect, occluded and all_hits give exactly what a loop over
 //     every primitive with the same routine gives (the same t to the bit, the same tie winner),
 //     for every valid ray, far-away origins and huge or tiny scenes included;
