@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <ctime>
 #include <cmath>
 #include <cstdint>
@@ -881,32 +882,57 @@ TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", 
 }
 
 // ---------------------------------------------------------------------------------------------
-// [special]: threads
+// [special][threads]: concurrent loads (ThreadSanitizer runs these, tools/test.sh --thread)
 
-TEST_CASE("mesh: concurrent loads give the serial results", "[special]") {
+namespace {
+
+template <class T>
+bool same_load(const LoadedMesh<T>& a, const LoadedMesh<T>& b) {
+  return a.mesh.positions == b.mesh.positions && a.mesh.triangles == b.mesh.triangles &&
+         a.mesh.normals == b.mesh.normals && a.mesh.uvs == b.mesh.uvs && a.report.format == b.report.format &&
+         a.report.vertices == b.report.vertices && a.report.faces == b.report.faces &&
+         a.report.polygons_triangulated == b.report.polygons_triangulated &&
+         a.report.degenerate_triangles == b.report.degenerate_triangles &&
+         a.report.nonsimple_polygons == b.report.nonsimple_polygons && a.report.warnings == b.report.warnings;
+}
+
+}  // namespace
+
+// Every format, an OM file, and an OBJ whose missing material OpenMesh logs (its process-global
+// log streams, collected into each load's own report). Four threads load different files at
+// once (each starts at another file), then all four load the same file at once, file by file;
+// every load equals the serial one: mesh and report, warnings included.
+TEMPLATE_TEST_CASE("mesh: concurrent loads give the serial results", "[special][threads]", float, double) {
+  using T = TestType;
   const std::vector<std::string> paths{data_directory + "cube.obj", data_directory + "polygons.off",
                                        data_directory + "cube.ply", data_directory + "tetrahedron.stl",
-                                       openmesh_om_file("threads.om", true)};
-  std::vector<TriangleMesh<double>> serial;
-  for (const std::string& path : paths) serial.push_back(raykit::load_mesh<double>(path));
-  std::vector<int> mismatches(4, 0);
+                                       openmesh_om_file("threads.om", true),
+                                       scratch().write("threads-material.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")};
+  std::vector<LoadedMesh<T>> serial;
+  for (const std::string& path : paths) serial.push_back(raykit::load_mesh_with_report<T>(path));
+  REQUIRE(serial.back().report.warnings.size() == 1);  // OpenMesh's log line is part of the answer
+  constexpr std::size_t thread_count = 4;
+  std::vector<int> mismatches(thread_count, 0);
+  std::atomic<std::size_t> arrived{0};
   std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < mismatches.size(); ++t) {
+  for (std::size_t t = 0; t < thread_count; ++t) {
     threads.emplace_back([&, t] {
-      for (int round = 0; round < 10; ++round) {
+      for (int round = 0; round < 5; ++round) {
         for (std::size_t i = 0; i < paths.size(); ++i) {
-          const TriangleMesh<double> mesh = raykit::load_mesh<double>(paths[(i + t) % paths.size()]);
-          const TriangleMesh<double>& expected = serial[(i + t) % paths.size()];
-          if (mesh.triangles != expected.triangles || mesh.positions.size() != expected.positions.size() ||
-              mesh.normals.size() != expected.normals.size() || mesh.uvs.size() != expected.uvs.size()) {
-            ++mismatches[t];
-          }
+          const std::size_t file = (i + t) % paths.size();
+          mismatches[t] += !same_load(raykit::load_mesh_with_report<T>(paths[file]), serial[file]);
         }
+      }
+      for (std::size_t file = 0; file < paths.size(); ++file) {
+        // all threads start on this file together
+        arrived.fetch_add(1);
+        while (arrived.load() < thread_count * (file + 1)) std::this_thread::yield();
+        mismatches[t] += !same_load(raykit::load_mesh_with_report<T>(paths[file]), serial[file]);
       }
     });
   }
   for (std::thread& thread : threads) thread.join();
-  CHECK(mismatches == std::vector<int>(4, 0));
+  CHECK(mismatches == std::vector<int>(thread_count, 0));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -13,7 +13,9 @@
 //     compare()), and the rays that differ at all are counted and reported;
 //   - embree_native (Embree's own triangles) hits the same triangle as exact on clear interior
 //     rays, with t and barycentrics close;
-//   - the batch calls give the single-ray answers, deterministically; the tie rule; normals;
+//   - the batch calls give the single-ray answers, deterministically; so do four threads
+//     querying one scene at once (single rays and batches, every kernel) and four scenes built
+//     and queried on four threads at once ([threads]); the tie rule; normals;
 //     invalid rays, the empty scene, queries before commit and bad adds; coordinates near
 //     double's range (answered by testing every primitive); Embree errors as exceptions;
 //   - all_hits with exact_half_open crosses a closed mesh an odd number of times from inside and
@@ -23,6 +25,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -30,6 +33,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "embree_device.hpp"  // lib/scene/src: the Embree error handling, tested directly
@@ -146,37 +150,39 @@ const char* layout_name(Layout layout) {
   return "?";
 }
 
+// The shapes of a layout in add order (their geometry ids 0, 1, 2, ...), each given to add.
+template <class T, class Add>
+void add_shapes(Layout layout, const Add& add) {
+  add(cube<T>({0, 0, 0}, 1));
+  if (layout == Layout::sparse) {
+    // only the cube, a sphere, a plane and the far patch: Embree's leaves are small, so a
+    // float ray that strayed from the caller's ray would miss the patch's triangles
+    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
+    add(raykit::Plane<T>{{0, 1, 0}, 4});
+    add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
+    return;
+  }
+  add(tetrahedron<T>({Vec3<double>{3, 0, 0}, {4, 0, 0}, {3, 1.5, 0}, {3.2, 0.3, 1.2}}));
+  add(tetrahedron<T>({Vec3<double>{0.5, 0.5, 0.5}, {1.8, 0.6, 0.4}, {0.6, 1.9, 0.5}, {0.7, 0.6, 1.7}}));
+  add(ball_mesh<T>({0, 3.5, 0.5}, 1.2, 2));
+  add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
+  add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{0.2, -0.1, 0.1}), T(0.4)});
+  add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-1.5, 2.5, 2}), T(0.5)});
+  add(raykit::Plane<T>{{0, 1, 0}, 4});                      // y = -4
+  add(raykit::Plane<T>{{3, 0, 3}, T(15)});                  // x + z = -5
+  add(polygon<T>({{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}));   // above the cube
+  add(polygon<T>({{-4, -3, -2}, {-1, -3, -2}, {-1, -2, -2}, {-3, -2, -2}, {-3, 0, -2}, {-4, 0, -2}}));  // L
+  add(polygon<T>({{2, -2, 1}, {3, -2.2, 1.5}, {3.3, -1.5, 2}, {2.5, -1, 2}, {1.8, -1.4, 1.3}}));  // tilted
+  if (layout == Layout::spread) add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
+}
+
 // A Scene<T> and its brute-force reference, built by the same adds; the aim points of the rays.
 template <class T>
 struct TestScene {
   explicit TestScene(Kernel kernel, Layout layout)
       : scene(kernel), reference(kernel == Kernel::embree_native ? Kernel::exact : kernel) {
-    add(cube<T>({0, 0, 0}, 1));
-    if (layout == Layout::sparse) {
-      // only the cube, a sphere, a plane and the far patch: Embree's leaves are small, so a
-      // float ray that strayed from the caller's ray would miss the patch's triangles
-      add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
-      add(raykit::Plane<T>{{0, 1, 0}, 4});
-      far_patch_id = 3;
-      add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
-      scene.commit();
-      return;
-    }
-    add(tetrahedron<T>({Vec3<double>{3, 0, 0}, {4, 0, 0}, {3, 1.5, 0}, {3.2, 0.3, 1.2}}));
-    add(tetrahedron<T>({Vec3<double>{0.5, 0.5, 0.5}, {1.8, 0.6, 0.4}, {0.6, 1.9, 0.5}, {0.7, 0.6, 1.7}}));
-    add(ball_mesh<T>({0, 3.5, 0.5}, 1.2, 2));
-    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-3, 0, 0}), T(0.75)});
-    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{0.2, -0.1, 0.1}), T(0.4)});
-    add(raykit::Sphere<T>{raykit::convert<T>(Vec3<double>{-1.5, 2.5, 2}), T(0.5)});
-    add(raykit::Plane<T>{{0, 1, 0}, 4});                      // y = -4
-    add(raykit::Plane<T>{{3, 0, 3}, T(15)});                  // x + z = -5
-    add(polygon<T>({{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}));   // above the cube
-    add(polygon<T>({{-4, -3, -2}, {-1, -3, -2}, {-1, -2, -2}, {-3, -2, -2}, {-3, 0, -2}, {-4, 0, -2}}));  // L
-    add(polygon<T>({{2, -2, 1}, {3, -2.2, 1.5}, {3.3, -1.5, 2}, {2.5, -1, 2}, {1.8, -1.4, 1.3}}));  // tilted
-    if (layout == Layout::spread) {
-      far_patch_id = 12;
-      add(patch<T>(FarPatch<T>::corner(), FarPatch<T>::cell(), 6));
-    }
+    if (layout != Layout::compact) far_patch_id = layout == Layout::sparse ? 3 : 12;
+    add_shapes<T>(layout, [this](const auto& shape) { this->add(shape); });
     scene.commit();
   }
 
@@ -396,6 +402,48 @@ bool same_hits(const std::vector<SceneHit<T>>& a, const std::vector<SceneHit<T>>
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same_hit<T>);
 }
 
+// Every query's answers on a list of rays, asked one ray at a time or by the batch calls.
+template <class T>
+struct Answers {
+  std::vector<std::optional<SceneHit<T>>> closest;
+  std::vector<std::uint8_t> occluded;  // 1 = occluded
+  std::vector<std::vector<SceneHit<T>>> all;
+};
+template <class T>
+Answers<T> one_by_one(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
+  Answers<T> answers;
+  for (const Ray<T>& ray : rays) {
+    answers.closest.push_back(scene.intersect(ray));
+    answers.occluded.push_back(scene.occluded(ray) ? 1 : 0);
+    answers.all.push_back(scene.all_hits(ray));
+  }
+  return answers;
+}
+template <class T>
+Answers<T> in_batch(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
+  const raykit::RayBatch<T> batch{rays.data(), rays.size()};
+  return {scene.intersect(batch), scene.occluded(batch), scene.all_hits(batch)};
+}
+// The number of answers (of every query) that differ, bit for bit, normals included.
+template <class T>
+std::size_t differences(const Answers<T>& a, const Answers<T>& b) {
+  if (a.closest.size() != b.closest.size() || a.occluded.size() != b.occluded.size() || a.all.size() != b.all.size()) {
+    return std::max({a.closest.size(), b.closest.size(), std::size_t{1}});
+  }
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.closest.size(); ++i) {
+    count += a.closest[i].has_value() != b.closest[i].has_value() || (a.closest[i] && !same_hit(*a.closest[i], *b.closest[i]));
+    count += a.occluded[i] != b.occluded[i];
+    count += !same_hits(a.all[i], b.all[i]);
+  }
+  return count;
+}
+template <class T>
+std::size_t hit_count(const Answers<T>& answers) {
+  return static_cast<std::size_t>(std::count_if(answers.closest.begin(), answers.closest.end(),
+                                                [](const auto& hit) { return hit.has_value(); }));
+}
+
 // The exact kernels: the scene's answers are the brute force's, all of them. The fast kernels
 // can "hit" a primitive the ray misses by far more than the scene's padding (their rounding
 // grows with the distance of the origin and without bound for grazing rays); raykit/scene.hpp
@@ -588,30 +636,108 @@ TEMPLATE_TEST_CASE("scene: the batch calls give the single-ray answers", "[unit]
     }
     rays.push_back(Ray<T>{{0, 0, 0}, {0, 0, 0}});                                       // zero direction
     rays.push_back(Ray<T>{{std::numeric_limits<T>::quiet_NaN(), 0, 0}, {1, 0, 0}});      // NaN origin
-    const raykit::RayBatch<T> batch{rays.data(), rays.size()};
-    const auto closest = test.scene.intersect(batch);
-    const auto occluded = test.scene.occluded(batch);
-    const auto all = test.scene.all_hits(batch);
-    REQUIRE(closest.size() == rays.size());
-    REQUIRE(occluded.size() == rays.size());
-    REQUIRE(all.size() == rays.size());
-    std::size_t mismatches = 0, hits = 0;
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      const auto single = test.scene.intersect(rays[i]);
-      hits += single.has_value();
-      mismatches += single.has_value() != closest[i].has_value() || (single && !same_hit(*single, *closest[i]));
-      mismatches += (test.scene.occluded(rays[i]) ? 1 : 0) != occluded[i];
-      mismatches += !same_hits(test.scene.all_hits(rays[i]), all[i]);
-    }
-    CHECK(mismatches == 0);
-    CHECK(hits * 2 > rays.size());
-    const auto again = test.scene.intersect(batch);
-    std::size_t repeated_differently = 0;
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      repeated_differently += again[i].has_value() != closest[i].has_value() || (again[i] && !same_hit(*again[i], *closest[i]));
-    }
-    CHECK(repeated_differently == 0);
+    const Answers<T> batch = in_batch(test.scene, rays);
+    REQUIRE(batch.closest.size() == rays.size());
+    REQUIRE(batch.occluded.size() == rays.size());
+    REQUIRE(batch.all.size() == rays.size());
+    const Answers<T> single = one_by_one(test.scene, rays);
+    CHECK(differences(single, batch) == 0);
+    CHECK(hit_count(single) * 2 > rays.size());
+    const auto again = in_batch(test.scene, rays);
+    CHECK(differences(again, batch) == 0);
     CHECK(test.scene.intersect(raykit::RayBatch<T>{nullptr, 0}).empty());
+  }
+}
+
+// ---- [threads]: several threads on one committed scene (ThreadSanitizer runs these,
+// tools/test.sh --thread) ----------------------------------------------------------------------
+
+namespace {
+
+constexpr std::size_t query_threads = 4;
+
+// A few rays of every family, and the rays of the Python bindings' contains(): the zero-length
+// ray [0, 0] at a point (on the surface?) and the parity ray from it along (3, 5, 7).
+template <class T>
+std::vector<Ray<T>> thread_rays(const TestScene<T>& test) {
+  std::vector<Ray<T>> rays;
+  for (const Family family : families) {
+    for (std::size_t index = 0; index < 12; ++index) {
+      Random random(raykit_test::oracle_seed(), raykit_test::family_id(std::string("scene/threads/") + family_name(family)), index);
+      rays.push_back(make_ray(test, family, random));
+    }
+  }
+  for (std::size_t index = 0; index < 12; ++index) {
+    Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene/threads/contains"), index);
+    const Vec3<T> point = index % 2 == 0 ? pick(random, test.vertices) : raykit::convert<T>(random_point<T>(random, 1.5));
+    rays.push_back(Ray<T>{point, {3, 5, 7}, 0, 0});
+    rays.push_back(Ray<T>{point, {3, 5, 7}, 0, std::numeric_limits<T>::infinity()});
+  }
+  return rays;
+}
+
+// body(t) on query_threads std::threads at once (they start together); what each returns (the
+// number of its answers that differ from the expected ones) per thread. An exception counts as
+// one difference (Catch's assertions are not thread-safe, so the threads only count).
+template <class Body>
+std::vector<std::size_t> on_threads(const Body& body) {
+  std::vector<std::size_t> differing(query_threads, 0);
+  std::atomic<std::size_t> arrived{0};
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < query_threads; ++t) {
+    threads.emplace_back([&, t] {
+      arrived.fetch_add(1);
+      while (arrived.load() < query_threads) std::this_thread::yield();
+      try {
+        differing[t] = body(t);
+      } catch (...) {
+        differing[t] = 1;
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  return differing;
+}
+
+}  // namespace
+
+// raykit/scene.hpp: after commit() the queries may run concurrently. Four threads query one
+// scene at once, single rays and batches (TBB), every kernel; each thread's answers equal the
+// single-threaded ones, bit for bit.
+TEMPLATE_TEST_CASE("scene: concurrent queries on one scene give the single-threaded answers", "[threads]", float, double) {
+  using T = TestType;
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::spread);
+    const std::vector<Ray<T>> rays = thread_rays(test);
+    const Answers<T> expected = one_by_one(test.scene, rays);
+    CHECK(hit_count(expected) * 2 > rays.size());
+    const std::vector<std::size_t> differing = on_threads([&](std::size_t t) {
+      // half the threads ask the batch first, so single rays and batches overlap
+      const Answers<T> first = t % 2 == 0 ? one_by_one(test.scene, rays) : in_batch(test.scene, rays);
+      const Answers<T> second = t % 2 == 0 ? in_batch(test.scene, rays) : one_by_one(test.scene, rays);
+      return differences(first, expected) + differences(second, expected);
+    });
+    CHECK(differing == std::vector<std::size_t>(query_threads, 0));
+  }
+}
+
+// Scenes are independent (each owns its Embree device): four threads build and commit the same
+// scene at once, each its own, and query it; every answer equals the scene built alone.
+TEMPLATE_TEST_CASE("scene: concurrent builds of separate scenes answer as one built alone", "[threads]", float, double) {
+  using T = TestType;
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::spread);
+    const std::vector<Ray<T>> rays = thread_rays(test);
+    const Answers<T> expected = one_by_one(test.scene, rays);
+    const std::vector<std::size_t> differing = on_threads([&](std::size_t) {
+      Scene<T> own(kernel);
+      add_shapes<T>(Layout::spread, [&own](const auto& shape) { own.add(shape); });
+      own.commit();
+      return differences(one_by_one(own, rays), expected) + differences(in_batch(own, rays), expected);
+    });
+    CHECK(differing == std::vector<std::size_t>(query_threads, 0));
   }
 }
 
