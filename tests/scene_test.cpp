@@ -656,8 +656,8 @@ namespace {
 
 constexpr std::size_t query_threads = 4;
 
-// A few rays of every family, and the rays of the Python bindings' contains(): the zero-length
-// ray [0, 0] at a point (on the surface?) and the parity ray from it along (3, 5, 7).
+// A few rays of every family, and the rays of the Python bindings' contains() at a point: the
+// zero-length ray [0, 0] (is the point on the surface) and the parity ray along (3, 5, 7).
 template <class T>
 std::vector<Ray<T>> thread_rays(const TestScene<T>& test) {
   std::vector<Ray<T>> rays;
