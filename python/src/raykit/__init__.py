@@ -79,9 +79,10 @@ def _rows(array, dtype, name: str) -> np.ndarray:
     if rows.ndim != 2 or rows.shape[1] != 3:
         raise ValueError(f"{name} must have shape (n, 3) or (3,), got {rows.shape}")
     rows = np.ascontiguousarray(rows, dtype=dtype)
-    finite = np.isfinite(rows).all(axis=1)
-    if not finite.all():
-        bad = int(np.flatnonzero(~finite)[0])
+    # The whole array at once; the rows only to name a bad one (numpy's reduction along
+    # axis=1 of an (n, 3) array is about 30 times slower than over the flat array).
+    if not np.isfinite(rows).all():
+        bad = int(np.flatnonzero(~np.isfinite(rows).all(axis=1))[0])
         raise ValueError(f"{name}[{bad}] is not finite: {rows[bad].tolist()}")
     return rows
 
@@ -193,7 +194,8 @@ class Mesh:
     def _rays(self, origins, directions, tmin, tmax):
         origins = _rows(origins, self.dtype, "origins")
         directions = _rows(directions, self.dtype, "directions")
-        zero = ~directions.any(axis=1)
+        # three column comparisons: a row reduction (any(axis=1)) costs about 5 times more
+        zero = (directions[:, 0] == 0) & (directions[:, 1] == 0) & (directions[:, 2] == 0)
         if zero.any():
             raise ValueError(f"directions[{int(np.flatnonzero(zero)[0])}] is zero")
         tmin = _bounds(tmin, self.dtype, "tmin")
