@@ -15,12 +15,15 @@ The inputs (seeded):
   edge midpoints (half each, --leak-rays in all). Every such ray starts inside a closed surface,
   so it must hit it; a "leak" is a ray that misses the mesh entirely.
 
-Every engine uses all cores (raykit: TBB; Open3D: nthreads=0). Times are medians of --repeats
-calls after a first call that builds the engine's structure (timed apart as "build"). Ratios are
-to Open3D in the same run. "C++ batch" is the extension's own call on ray arrays already
-converted (raykit.Mesh.intersect less its argument checks and output allocation): the share of
-the Python layer is 1 - C++ batch / seconds. Open3D and trimesh are optional: without them their
-rows say so and the rest still runs.
+Every engine uses all cores (raykit: TBB; Open3D: nthreads=0). Each engine's first call, which
+builds its structure, is timed apart as "build"; then every figure is the median of --repeats
+calls after an untimed one, in wall-clock seconds and in the process's CPU seconds (all threads;
+on a machine loaded by others, rates per CPU second move less). raykit gets the rays already in
+the mesh's dtype (no conversion is timed). Ratios are to Open3D in the same run. "C++ batch" is
+the extension's own call on the same rays, already checked, with reused outputs
+(raykit.Mesh.intersect less its argument checks and output allocation), called in turn with
+Mesh.intersect: the share of the Python layer is 1 - C++ batch / seconds. Open3D and trimesh
+are optional: without them their rows say so and the rest still runs.
 """
 
 import argparse
