@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "raykit/image.hpp"
+#include "support/address_sanitizer.hpp"
 #include "support/run_program.hpp"
 #include "support/test_data.hpp"
 
@@ -207,6 +208,19 @@ TEST_CASE("audit: bad arguments exit non-zero with a message", "[unit]") {
   std::ofstream(huge_mesh) << "OFF\n4000000000000000000 1 0\n0 0 0\n";
   fails_with({"--cases", "10", "--mesh", huge_mesh}, "raykit-audit: error:");
   fails_with({"--mesh", "/nonexistent/mesh.off"}, "/nonexistent/mesh.off: cannot open");
+  // Counts beyond what the file can hold are refused before anything is reserved by them:
+  // 10^8 vertices and faces would reserve 3.6 GB, beyond an address space of 400 MB.
+  const std::string announcing_mesh = (out / "announcing.off").string();
+  std::ofstream(announcing_mesh) << "OFF\n100000000 100000000 0\n0 0 0\n";
+  if (!raykit_test::address_sanitizer) {
+    const Outcome bounded = raykit_test::run_program(
+        "sh", {"-c", "ulimit -v 400000 && exec \"$0\" \"$@\"", RAYKIT_AUDIT_EXECUTABLE, "--cases", "10",
+               "--mesh", announcing_mesh, "--out", out.string()});
+    INFO(bounded.output);
+    CHECK(bounded.status == 1);
+    CHECK_THAT(bounded.output, Catch::Contains(announcing_mesh + ":2: the counts announce 100000000 vertices and "
+                                               "100000000 faces, a line each, and 6 bytes follow"));
+  }
   const std::string open_mesh = (out / "open.off").string();
   std::ofstream(open_mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";  // one triangle: not closed
   fails_with({"--cases", "10", "--mesh", open_mesh}, "not a closed mesh");

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raykit/image.hpp"
+#include "support/address_sanitizer.hpp"
 #include "support/run_program.hpp"
 
 namespace {
@@ -401,6 +403,33 @@ TEST_CASE("cast: bad input gets a message and a non-zero status, never a crash",
     CHECK(outcome.status == test.status);
     for (const std::string& part : test.message) CHECK_THAT(outcome.output, Catch::Contains(part));
   }
+}
+
+TEST_CASE("cast: a mesh larger than memory is refused unread; memory running out is status 3", "[cast]") {
+  const fs::path folder = work_folder("memory");
+  // A sparse file one byte larger than the machine's memory: no disk and no memory unless read.
+  const auto memory = static_cast<std::uintmax_t>(sysconf(_SC_PHYS_PAGES)) *
+                      static_cast<std::uintmax_t>(sysconf(_SC_PAGESIZE));
+  const std::string huge = write_file(folder / "huge.off", "OFF\n");
+  fs::resize_file(huge, memory + 1);
+  const std::string out = (folder / "out.png").string();
+  const Outcome refused = cast({huge, "-o", out});
+  INFO(refused.output);
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Catch::Contains(huge + ": the mesh file (" + std::to_string((memory + 1) >> 20) +
+                                             " MiB) is larger than this machine's memory"));
+  fs::remove(huge);
+  if (raykit_test::address_sanitizer) return;  // (no address-space limit under it)
+  // The largest image raykit-cast takes (64 Mpixel) in an address space of 400 MB, which holds
+  // the program, Embree and TBB (about 200 MB) but not the image's buffers.
+  const std::string mesh = write_file(folder / "octahedron.off", octahedron_off);
+  const Outcome starved = raykit_test::run_program(
+      "sh", {"-c", "ulimit -v 400000 && exec \"$0\" \"$@\"", RAYKIT_CAST_EXECUTABLE, mesh, "--size",
+             "8192x8192", "--threads", "1", "-o", out});
+  INFO(starved.output);
+  CHECK(starved.status == 3);
+  CHECK_THAT(starved.output, Catch::Contains("raykit-cast: error: out of memory"));
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("cast: an interrupted render leaves no output file, partial or not", "[cast]") {

@@ -32,6 +32,7 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include "raykit/mesh.hpp"
+#include "support/address_sanitizer.hpp"
 #include "support/off_reader.hpp"
 #include "support/test_data.hpp"
 
@@ -599,7 +600,7 @@ TEST_CASE("mesh: malformed text files", "[special]") {
   struct Case {
     const char* name;
     std::string text;
-    const char* problem;
+    std::string problem;
   };
   const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   const std::string off_head = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
@@ -629,7 +630,13 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       {"counts.off", "OFF\n3 1\n", "expected the counts \"vertices faces edges\", found 2 numbers"},
       {"vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "the file ends after 2 of 3 vertices"},
       {"faces.off", off_head, "the file ends after 0 of 1 faces"},
-      {"huge.off", "OFF\n353535235358 6 0\n0 0 0\n", "the file ends after 1 of 353535235358 vertices"},
+      // Counts beyond the lines the bytes can hold: refused before any loop or allocation.
+      {"huge.off", "OFF\n353535235358 6 0\n0 0 0\n",
+       "the file ends before its 353535235358 vertices and 6 faces: each needs a line of at least 2 "
+       "bytes, and 6 bytes follow the counts"},
+      {"faces_beyond.off", "OFF\n3 9223372036854775807 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "the file ends before its 3 vertices and 9223372036854775807 faces"},
+      {"last_line.off", "OFF\n1 0 0", "the file ends before its 1 vertices and 0 faces"},
       {"nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "line 4: vertex coordinate \"nan\" is not finite"},
       {"range.off", off_head + "3 0 1 5\n", "line 6: vertex index 5 is out of range (3 vertices)"},
       {"short.off", off_head + "3 0 1\n", "the face lists 3 vertices but gives 2"},
@@ -655,6 +662,14 @@ TEST_CASE("mesh: malformed text files", "[special]") {
       {"nan.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 nan 0\nendloop\nendfacet\nendsolid s\n", "line 6: vertex coordinate \"nan\" is not finite"},
       {"nothing.stl", "solid s\nendsolid s\n", "no faces"},
       {"garbage.stl", "\x01\x02\x03 not an stl", "neither ASCII STL"},
+      // A token of the file is quoted cut to 60 characters, whatever its length.
+      {"long_word.stl", "solid s\n" + std::string(100000, 'w') + "\n", "found \"" + std::string(60, 'w') + "...\""},
+      {"long_keyword.stl", "solid s\n" + stl_facet.substr(0, 30) + std::string(100000, 'x') + "\n",
+       "expected \"vertex\", found \"" + std::string(60, 'x') + "...\""},
+      {"long_types.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty list " + std::string(100000, 't') +
+       " int x\nend_header\n", "unknown or unusable list types \"" + std::string(60, 't') + "...\" \"int\""},
+      {"long_element.ply", "ply\nformat ascii 1.0\nelement " + std::string(100000, 'e') +
+       " 1\nproperty int i\nproperty int j\nend_header\n5\n", "the file ends in " + std::string(60, 'e') + "... 0 of 1"},
   };
   for (const Case& c : cases) {
     INFO(c.name);
@@ -746,18 +761,6 @@ TEST_CASE("mesh: malformed OM files never reach OpenMesh's assertions", "[specia
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool address_sanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool address_sanitizer = true;
-#else
-constexpr bool address_sanitizer = false;
-#endif
-#else
-constexpr bool address_sanitizer = false;
-#endif
-
 struct BoundedLoad {
   std::string problem;  // as load_problem, for float and double alike ("float: ..." otherwise)
   double seconds = 0;   // the CPU time of both loads
@@ -776,7 +779,7 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
   REQUIRE(child >= 0);
   if (child == 0) {
     close(channel[0]);
-    if (!address_sanitizer) {
+    if (!raykit_test::address_sanitizer) {
       std::ifstream statm("/proc/self/statm");
       std::size_t pages = 0;
       statm >> pages;
@@ -836,16 +839,30 @@ std::vector<BoundedLoad> load_bounded(const std::vector<std::string>& paths, std
 
 }  // namespace
 
-// The hostile files of tests/data/hostile (README there): each announces far more than it
-// holds, or makes a reader loop or read without end; each must be refused with its message
-// within milliseconds and megabytes. Two more are written here, too large to commit.
+// The hostile files of tests/data/hostile (tests/data/README.md): each announces far more than
+// it holds, or makes a reader loop or read without end; each must be refused with its message
+// within milliseconds and megabytes. The rest are written here, too large to commit (or sparse
+// material libraries, which cost neither disk nor memory unless a reader reads them).
 TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", "[special]") {
   struct Case {
     std::string path;
-    const char* problem;
+    std::string problem;
     double seconds;  // the bound on CPU seconds (generous: sanitizer builds)
   };
   const std::string hostile = std::string(RAYKIT_TEST_SOURCE_DIR) + "/data/hostile/";
+  // Material libraries as sparse files (no disk, no memory): a gigabyte of zeros, which
+  // OpenMesh's reader would read as one line; 1 MiB named at 16 mtllib lines (the limit, read)
+  // and at 17 (beyond it).
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(scratch().path("gigabyte.mtl")).close();
+  std::filesystem::resize_file(scratch().path("gigabyte.mtl"), std::uintmax_t{1} << 30);
+  std::ofstream(scratch().path("mebibyte.mtl")).close();
+  std::filesystem::resize_file(scratch().path("mebibyte.mtl"), std::uintmax_t{1} << 20);
+  REQUIRE(raykit::material_library_bytes == std::uintmax_t{16} << 20);
+  std::string sixteen_libraries, seventeen_libraries;
+  for (int i = 0; i < 16; ++i) sixteen_libraries += "mtllib mebibyte.mtl\n";
+  seventeen_libraries = sixteen_libraries + "mtllib mebibyte.mtl\n";
+  std::filesystem::create_directories(scratch().path("materials"));
   std::string usemtl = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   for (int m = 0; m < 65536; ++m) usemtl += "usemtl undefined_" + std::to_string(m) + "\nf 1 2 3\n";
   const std::vector<Case> cases{
@@ -862,6 +879,15 @@ TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", 
        "bytes, and 49 bytes follow", 2},
       {hostile + "obj-material-library-device.obj", "line 1: the material library \"../../", 2},
       {hostile + "obj-corner-of-many-slashes.obj", "line 4: \"1////", 2},
+      {scratch().write("gigabyte-material.obj", "mtllib gigabyte.mtl\n" + triangle),
+       "line 1: the material library \"gigabyte.mtl\" (1073741824 bytes) takes the material "
+       "libraries beyond 16 MiB in all", 2},
+      {scratch().write("sixteen-materials.obj", sixteen_libraries + triangle), "(loaded)", 5},
+      {scratch().write("seventeen-materials.obj", seventeen_libraries + triangle),
+       "line 17: the material library \"mebibyte.mtl\" (1048576 bytes) takes the material "
+       "libraries beyond 16 MiB in all", 2},
+      {scratch().write("folder-material.obj", "mtllib materials\n" + triangle),
+       "line 1: the material library \"materials\" is not a regular file", 2},
       {scratch().write("slashes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1" + std::string(600000, '/') + " 2 3\n"),
        "is not a vertex reference (v, v/vt, v//vn or v/vt/vn", 5},
       // 64k distinct undefined materials: OpenMesh logs one line each, collected in linear time.

@@ -87,6 +87,19 @@ inline OffMesh read_off(const std::string& path) {
   const std::size_t vertex_count = count_value(counts[0], "vertex count");
   const std::size_t face_count = count_value(counts[1], "face count");
   if (vertex_count == 0 || face_count == 0) fail("no vertices or no faces");
+  // Each vertex and face takes a line of at least 2 bytes (a character and the newline, the
+  // last one's optional): counts the rest of the file cannot hold are refused before the
+  // vectors are reserved by them (raykit-audit reads the OFF files it is given).
+  const std::streamoff counts_end = file.tellg();
+  file.seekg(0, std::ios::end);
+  const std::streamoff file_end = file.tellg();
+  file.seekg(counts_end);
+  const auto rest = static_cast<std::size_t>(counts_end >= 0 && file_end >= counts_end ? file_end - counts_end : 0);
+  if (vertex_count + face_count > (rest + 1) / 2) {
+    fail("the counts announce " + std::to_string(vertex_count) + " vertices and " +
+         std::to_string(face_count) + " faces, a line each, and " + std::to_string(rest) +
+         " bytes follow (at least 2 bytes a line)");
+  }
 
   OffMesh mesh;
   mesh.vertices.reserve(vertex_count);

@@ -172,11 +172,13 @@ Vec3<double> parse_position(const std::string& path, const std::string& where, s
   return {xyz[0], xyz[1], xyz[2]};
 }
 
-std::string quoted(std::string_view token) {
+std::string cut(std::string_view token) {
   constexpr std::size_t longest = 60;
-  if (token.size() <= longest) return "\"" + std::string(token) + "\"";
-  return "\"" + std::string(token.substr(0, longest)) + "...\"";
+  if (token.size() <= longest) return std::string(token);
+  return std::string(token.substr(0, longest)) + "...";
 }
+
+std::string quoted(std::string_view token) { return "\"" + cut(token) + "\""; }
 
 std::string describe(const Vec3<double>& position) {
   std::ostringstream out;

@@ -60,7 +60,10 @@ class TextLines {
   bool next(std::string_view& line);
   [[nodiscard]] std::size_t line_number() const noexcept { return line_number_; }
   // The text after the current line.
-  [[nodiscard]] std::string_view rest() const noexcept { return text_.substr(position_); }
+  [[nodiscard]] std::string_view rest() const noexcept {
+    // (position_ is one past the end after a last line without a newline)
+    return position_ < text_.size() ? text_.substr(position_) : std::string_view();
+  }
 
  private:
   std::string_view text_;
@@ -86,8 +89,9 @@ class TextLines {
                                           std::string_view x, std::string_view y,
                                           std::string_view z);
 
-// A token of the file between double quotes for a message, cut to its first 60 characters and
-// "..." when longer (a hostile file's token can be megabytes).
+// A token of the file for a message, cut to its first 60 characters and "..." when longer (a
+// hostile file's token can be megabytes); quoted() puts it between double quotes.
+[[nodiscard]] std::string cut(std::string_view token);
 [[nodiscard]] std::string quoted(std::string_view token);
 
 // "(x, y, z)" with every digit needed to tell the double apart.

@@ -25,19 +25,31 @@ bool is_corner(std::string_view corner) {
   return parts < 3;
 }
 
-// OpenMesh's reader opens a material library at the OBJ file's folder followed by the name;
-// a device or FIFO there (/dev/zero, a terminal) would be read without end.
-void check_material_library(const std::string& path, const std::string& where, std::string_view line) {
+// OpenMesh's reader opens a material library at the OBJ file's folder followed by the name,
+// at every mtllib line, and reads it line by line into memory: a device or FIFO there
+// (/dev/zero, a terminal) would be read without end, and a large regular file (a gigabyte of
+// zeros is one line) whole. So the libraries must be regular files (or missing: OpenMesh then
+// logs it), and hold material_library_bytes in all, counted at each mtllib line naming them.
+void check_material_library(const std::string& path, const std::string& where, std::string_view line,
+                            std::uintmax_t& library_bytes) {
   const std::size_t start = line.find_first_not_of(" \t\r\f\v", line.find("mtllib") + 6);
   if (start == std::string_view::npos) return;
-  const std::string name(line.substr(start, line.find_last_not_of(" \t\r\f\v") + 1 - start));
-  const std::string library = path.substr(0, path.rfind('/') + 1) + name;
+  const std::string_view name = line.substr(start, line.find_last_not_of(" \t\r\f\v") + 1 - start);
+  const std::string library = path.substr(0, path.rfind('/') + 1) + std::string(name);
   std::error_code error;
   const std::filesystem::file_type type = std::filesystem::status(library, error).type();
-  if (type != std::filesystem::file_type::not_found && type != std::filesystem::file_type::none &&
-      type != std::filesystem::file_type::regular) {
-    fail(path, where + ": the material library \"" + name + "\" is not a regular file");
+  if (type == std::filesystem::file_type::not_found || type == std::filesystem::file_type::none) return;
+  if (type != std::filesystem::file_type::regular) {
+    fail(path, where + ": the material library " + quoted(name) + " is not a regular file");
   }
+  const std::uintmax_t size = std::filesystem::file_size(library, error);
+  if (error) fail(path, where + ": the material library " + quoted(name) + " cannot be read: " + error.message());
+  if (size > material_library_bytes - library_bytes) {
+    fail(path, where + ": the material library " + quoted(name) + " (" + std::to_string(size) +
+                   " bytes) takes the material libraries beyond " +
+                   std::to_string(material_library_bytes >> 20) + " MiB in all");
+  }
+  library_bytes += size;
 }
 
 }  // namespace
@@ -47,6 +59,7 @@ MeshRecords read_obj(const std::string& path, std::string_view text) {
   records.quoted_index_base = 1;
   TextLines lines(text);
   std::string_view line;
+  std::uintmax_t library_bytes = 0;  // of the material libraries named so far
   while (lines.next(line)) {
     const std::vector<std::string_view> tokens = tokens_of(line);
     const auto where = [&] { return "line " + std::to_string(lines.line_number()); };
@@ -72,7 +85,7 @@ MeshRecords read_obj(const std::string& path, std::string_view text) {
       records.end_face();
       records.face_lines.push_back(lines.line_number());
     } else if (tokens[0] == "mtllib") {
-      check_material_library(path, where(), line);
+      check_material_library(path, where(), line, library_bytes);
     }
   }
   return records;

@@ -61,6 +61,15 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
   const std::size_t vertex_count = count_of(path, where(), tokens[0], "vertex");
   const std::size_t face_count = count_of(path, where(), tokens[1], "face");
   static_cast<void>(count_of(path, where(), tokens[2], "edge"));
+  // Every vertex and face takes a line of its own, two bytes at least (a character and the
+  // newline, the last one's optional), so counts the bytes after them cannot hold are refused
+  // before the loops below run on them, and before OpenMesh's reader reserves by them.
+  const std::size_t lines_possible = (lines.rest().size() + 1) / 2;
+  if (vertex_count > lines_possible || face_count > lines_possible - vertex_count) {
+    fail(path, "the file ends before its " + std::to_string(vertex_count) + " vertices and " +
+                   std::to_string(face_count) + " faces: each needs a line of at least 2 bytes, and " +
+                   std::to_string(lines.rest().size()) + " bytes follow the counts");
+  }
 
   for (std::size_t i = 0; i < vertex_count; ++i) {
     if (!lines.next(line)) {

@@ -104,8 +104,7 @@ Header read_header(const std::string& path, std::string_view bytes) {
         const std::optional<Scalar> count_type = scalar_named(tokens[2]);
         const std::optional<Scalar> item_type = scalar_named(tokens[3]);
         if (!count_type || !is_integral(*count_type) || !item_type) {
-          problem("unknown or unusable list types \"" + std::string(tokens[2]) + " " +
-                  std::string(tokens[3]) + "\"");
+          problem("unknown or unusable list types " + quoted(tokens[2]) + " " + quoted(tokens[3]));
         }
         property = {std::string(tokens[4]), *item_type, count_type};
       } else if (tokens.size() == 3) {
@@ -279,7 +278,7 @@ MeshRecords read_ply(const std::string& path, std::string_view bytes) {
     }
     if (element.properties.empty()) continue;  // (and none of its records, by check_counts)
     for (std::uint64_t i = 0; i < element.count; ++i) {
-      const auto where = [&] { return element.name + " " + std::to_string(i) + " of " + std::to_string(element.count); };
+      const auto where = [&] { return cut(element.name) + " " + std::to_string(i) + " of " + std::to_string(element.count); };
       std::array<double, 3> position{};
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const Property& property = element.properties[p];

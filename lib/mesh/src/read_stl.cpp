@@ -120,8 +120,7 @@ class Words {
     const std::string_view word = next();
     if (!same_keyword(word, keyword)) {
       problem(word.empty() ? "the file ends where \"" + std::string(keyword) + "\" should follow"
-                           : "expected \"" + std::string(keyword) + "\", found \"" +
-                                 std::string(word) + "\"");
+                           : "expected \"" + std::string(keyword) + "\", found " + quoted(word));
     }
   }
   [[noreturn]] void problem(const std::string& what) const { fail(path_, where() + ": " + what); }
@@ -156,13 +155,13 @@ MeshRecords read_ascii(const std::string& path, std::string_view text) {
       const std::string_view after = words.next();
       if (after.empty()) break;
       if (!Words::same_keyword(after, "solid")) {
-        words.problem("expected \"solid\" or the end of the file, found \"" + std::string(after) + "\"");
+        words.problem("expected \"solid\" or the end of the file, found " + quoted(after));
       }
       words.skip_line();
       continue;
     }
     if (!Words::same_keyword(word, "facet")) {
-      words.problem("expected \"facet\" or \"endsolid\", found \"" + std::string(word) + "\"");
+      words.problem("expected \"facet\" or \"endsolid\", found " + quoted(word));
     }
     records.face_lines.push_back(words.line());
     words.expect("normal");

@@ -22,7 +22,8 @@ namespace raykit {
 
 // Every loading failure: missing or unreadable file, unknown format, parse failure or
 // truncation, NaN/Inf vertex, index out of range, a face of fewer than three vertices, zero
-// faces, a file OpenMesh's reader reads differently from raykit's. what() is
+// faces, a file OpenMesh's reader reads differently from raykit's, a header count beyond the
+// bytes that follow it, material libraries beyond material_library_bytes. what() is
 // "<path>: <problem>".
 class MeshError : public std::runtime_error {
  public:
@@ -49,6 +50,12 @@ struct MeshReport {
   // and what OpenMesh's reader logged (e.g. a missing material file).
   std::vector<std::string> warnings;
 };
+
+// The most an OBJ file's material libraries (mtllib) may hold in all, each counted at every
+// mtllib line naming it: OpenMesh's reader reads them whole into memory, once per line. A
+// file naming more is a MeshError (before anything is read), as is one naming a device, FIFO
+// or folder.
+inline constexpr std::uintmax_t material_library_bytes = std::uintmax_t{16} << 20;
 
 template <class T>
 struct LoadedMesh {
