@@ -92,6 +92,11 @@ def mesh_seeds():
     seeds["stl-binary.stl"] = ("stl", stl_binary())
     seeds["stl-ascii.stl"] = ("stl", stl_ascii())
     seeds["obj-uv-normals-materials.obj"] = ("obj", obj_full())
+    # Material libraries that exist: the input itself (fuzz_mesh writes it to input.obj, a
+    # regular file, which OpenMesh then reads as one) and its folder (refused).
+    triangle = "".join("v %g %g %g\n" % v for v in TETRA[:3]) + "f 1 2 3\n"
+    seeds["obj-material-library-self.obj"] = ("obj", ("mtllib input.obj\nusemtl v\n" + triangle).encode())
+    seeds["obj-material-library-folder.obj"] = ("obj", ("mtllib .\n" + triangle).encode())
     seeds["off-coff.off"] = ("off", off_variant("COFF", "255 0 0 255"))
     seeds["off-noff.off"] = ("off", off_variant("NOFF", "0 0 1"))
     seeds["off-stoff.off"] = ("off", off_variant("STOFF", "0.5 0.5"))
