@@ -405,7 +405,7 @@ TEST_CASE("cast: bad input gets a message and a non-zero status, never a crash",
   }
 }
 
-TEST_CASE("cast: a mesh larger than memory is refused unread; memory running out is status 3", "[cast]") {
+TEST_CASE("cast: a mesh larger than memory is refused unread, memory running out is status 3", "[cast]") {
   const fs::path folder = work_folder("memory");
   // A sparse file one byte larger than the machine's memory: no disk and no memory unless read.
   const auto memory = static_cast<std::uintmax_t>(sysconf(_SC_PHYS_PAGES)) *
