@@ -749,6 +749,18 @@ std::vector<std::size_t> on_threads(const Body& body) {
   return differing;
 }
 
+// For every kernel: body(kernel, the spread test scene, its thread rays, their answers one ray
+// at a time on this thread).
+template <class T, class Body>
+void for_every_kernel(Body body) {
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::spread);
+    const std::vector<Ray<T>> rays = thread_rays(test);
+    body(kernel, test, rays, one_by_one(test.scene, rays));
+  }
+}
+
 }  // namespace
 
 // raykit/scene.hpp: after commit() the queries may run concurrently. Four threads query one
@@ -756,11 +768,7 @@ std::vector<std::size_t> on_threads(const Body& body) {
 // single-threaded ones, bit for bit.
 TEMPLATE_TEST_CASE("scene: concurrent queries on one scene give the single-threaded answers", "[threads]", float, double) {
   using T = TestType;
-  for (const Kernel kernel : all_kernels) {
-    INFO("kernel " << kernel_name(kernel));
-    const TestScene<T> test(kernel, Layout::spread);
-    const std::vector<Ray<T>> rays = thread_rays(test);
-    const Answers<T> expected = one_by_one(test.scene, rays);
+  for_every_kernel<T>([](Kernel, const TestScene<T>& test, const std::vector<Ray<T>>& rays, const Answers<T>& expected) {
     CHECK(hit_count(expected) * 2 > rays.size());
     const std::vector<std::size_t> differing = on_threads([&](std::size_t t) {
       // half the threads ask the batch first, so single rays and batches overlap
@@ -769,18 +777,14 @@ TEMPLATE_TEST_CASE("scene: concurrent queries on one scene give the single-threa
       return differences(first, expected) + differences(second, expected);
     });
     CHECK(differing == std::vector<std::size_t>(query_threads, 0));
-  }
+  });
 }
 
 // Scenes are independent (each owns its Embree device): four threads build and commit the same
 // scene at once, each its own, and query it; every answer equals the scene built alone.
 TEMPLATE_TEST_CASE("scene: concurrent builds of separate scenes answer as one built alone", "[threads]", float, double) {
   using T = TestType;
-  for (const Kernel kernel : all_kernels) {
-    INFO("kernel " << kernel_name(kernel));
-    const TestScene<T> test(kernel, Layout::spread);
-    const std::vector<Ray<T>> rays = thread_rays(test);
-    const Answers<T> expected = one_by_one(test.scene, rays);
+  for_every_kernel<T>([](Kernel kernel, const TestScene<T>&, const std::vector<Ray<T>>& rays, const Answers<T>& expected) {
     const std::vector<std::size_t> differing = on_threads([&](std::size_t) {
       Scene<T> own(kernel);
       add_shapes<T>(Layout::spread, [&own](const auto& shape) { own.add(shape); });
@@ -788,7 +792,7 @@ TEMPLATE_TEST_CASE("scene: concurrent builds of separate scenes answer as one bu
       return differences(one_by_one(own, rays), expected) + differences(in_batch(own, rays), expected);
     });
     CHECK(differing == std::vector<std::size_t>(query_threads, 0));
-  }
+  });
 }
 
 // Equal t: the smaller (geometry, primitive) wins, whatever order Embree visits them in.
