@@ -1164,6 +1164,38 @@ TEST_CASE("scene: Embree errors become std::runtime_error with Embree's message"
   CHECK_NOTHROW(device.check("after the error was reported"));  // reading the code clears it
 }
 
+// Embree running out of memory is a std::bad_alloc (raykit-cast's exit status 3, Python's
+// MemoryError) with Embree's message: a memory monitor that refuses every allocation makes
+// Embree fail the commit with RTC_ERROR_OUT_OF_MEMORY.
+TEST_CASE("scene: Embree running out of memory becomes std::bad_alloc with Embree's message", "[unit]") {
+  using raykit::scene_detail::EmbreeDevice;
+  const EmbreeDevice device;
+  rtcSetDeviceMemoryMonitorFunction(device.get(), [](void*, ssize_t bytes, bool) { return bytes <= 0; }, nullptr);
+  raykit::scene_detail::EmbreeScene scene(rtcNewScene(device.get()));
+  const raykit::scene_detail::EmbreeGeometry geometry(rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE));
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 1));
+  bool refused = vertices == nullptr || indices == nullptr;  // the buffers may be refused already
+  if (!refused) {
+    const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    std::copy(corners, corners + 9, vertices);
+    indices[0] = 0;
+    indices[1] = 1;
+    indices[2] = 2;
+    rtcCommitGeometry(geometry.get());
+    rtcAttachGeometry(scene.get(), geometry.get());
+    rtcCommitScene(scene.get());
+  }
+  try {
+    device.check("rtcCommitScene");
+    FAIL("no error although Embree could allocate nothing");
+  } catch (const std::bad_alloc& error) {
+    CHECK_THAT(error.what(), Catch::Contains("RTC_ERROR_OUT_OF_MEMORY"));
+  }
+}
+
 // Coordinates near double's range: the float ray cannot be built (b - o overflows), so the scene
 // tests every primitive; its answers are still the brute force's.
 TEST_CASE("scene: coordinates near double's range agree with brute force", "[unit][special]") {

@@ -3,15 +3,19 @@
 //
 // Embree reports an error twice: through the device's error callback, with a message, and as a
 // per-thread error code that rtcGetDeviceError returns (and clears). EmbreeDevice keeps the last
-// message the callback gave; check() turns a pending error code into std::runtime_error naming
-// the call that failed, Embree's error code and that message.
+// message the callback gave; check() turns a pending error code into an exception naming the
+// call that failed, Embree's error code and that message: EmbreeOutOfMemory (a std::bad_alloc,
+// so callers treat it as any other allocation failure) for RTC_ERROR_OUT_OF_MEMORY,
+// std::runtime_error for the rest.
 #pragma once
 
 #include <embree3/rtcore.h>
 
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace raykit::scene_detail {
 
@@ -27,6 +31,16 @@ namespace raykit::scene_detail {
   }
   return "unknown RTCError";
 }
+
+// Embree could not allocate: a std::bad_alloc that keeps Embree's message.
+class EmbreeOutOfMemory : public std::bad_alloc {
+ public:
+  explicit EmbreeOutOfMemory(std::string message) : message_(std::move(message)) {}
+  [[nodiscard]] const char* what() const noexcept override { return message_.c_str(); }
+
+ private:
+  std::string message_;
+};
 
 // One Embree device, released in the destructor. Not copyable or movable: Embree holds a pointer
 // to it (the error callback's user pointer).
@@ -47,7 +61,8 @@ class EmbreeDevice {
 
   [[nodiscard]] RTCDevice get() const noexcept { return device_; }
 
-  // Throws std::runtime_error when the calling thread has a pending Embree error.
+  // Throws when the calling thread has a pending Embree error: EmbreeOutOfMemory for
+  // RTC_ERROR_OUT_OF_MEMORY, else std::runtime_error.
   void check(const char* what) const {
     const RTCError code = rtcGetDeviceError(device_);
     if (code == RTC_ERROR_NONE) return;
@@ -56,8 +71,10 @@ class EmbreeDevice {
       const std::lock_guard<std::mutex> lock(mutex_);
       message = last_message_;
     }
-    throw std::runtime_error(std::string("raykit::Scene: Embree error in ") + what + ": " +
-                             error_name(code) + (message.empty() ? "" : ": " + message));
+    const std::string description = std::string("raykit::Scene: Embree error in ") + what + ": " +
+                                    error_name(code) + (message.empty() ? "" : ": " + message);
+    if (code == RTC_ERROR_OUT_OF_MEMORY) throw EmbreeOutOfMemory(description);
+    throw std::runtime_error(description);
   }
 
  private:

@@ -60,7 +60,8 @@
 //   - Queries before the first commit(), or after an add() without a new commit(), throw
 //     std::logic_error; so does any use of a moved-from scene (kernel() then returns exact).
 //     Invalid rays (ray.hpp) miss in every query. Embree's errors throw std::runtime_error with
-//     Embree's error code and message. Each Scene owns one Embree device.
+//     Embree's error code and message, except that Embree running out of memory throws a
+//     std::bad_alloc (with the same message in what()). Each Scene owns one Embree device.
 //   - Threads: after commit(), the query functions are const and may run concurrently; add()
 //     and commit() must not run concurrently with anything else on the same scene.
 //   - Normals: a triangle's geometric normal is (b - a) x (c - a) normalised in long double; a
