@@ -670,6 +670,23 @@ TEMPLATE_TEST_CASE("scene: embree_native agrees with exact on clear interior ray
   }
 }
 
+namespace {
+
+// `count` rays of every family, each family's from the stream "scene/<stream>/<family>".
+template <class T>
+std::vector<Ray<T>> family_rays(const TestScene<T>& test, const std::string& stream, std::size_t count) {
+  std::vector<Ray<T>> rays;
+  for (const Family family : families) {
+    for (std::size_t index = 0; index < count; ++index) {
+      Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene/" + stream + "/" + family_name(family)), index);
+      rays.push_back(make_ray(test, family, random));
+    }
+  }
+  return rays;
+}
+
+}  // namespace
+
 // Batches: each answer is the single-ray answer, bit for bit (normals included), in ray order,
 // and running the batch again gives the same answers.
 TEMPLATE_TEST_CASE("scene: the batch calls give the single-ray answers", "[unit]", float, double) {
@@ -677,13 +694,7 @@ TEMPLATE_TEST_CASE("scene: the batch calls give the single-ray answers", "[unit]
   for (const Kernel kernel : all_kernels) {
     INFO("kernel " << kernel_name(kernel));
     const TestScene<T> test(kernel, Layout::spread);
-    std::vector<Ray<T>> rays;
-    for (const Family family : families) {
-      for (std::size_t index = 0; index < 60; ++index) {
-        Random random(raykit_test::oracle_seed(), raykit_test::family_id(std::string("scene/batch/") + family_name(family)), index);
-        rays.push_back(make_ray(test, family, random));
-      }
-    }
+    std::vector<Ray<T>> rays = family_rays(test, "batch", 60);
     rays.push_back(Ray<T>{{0, 0, 0}, {0, 0, 0}});                                       // zero direction
     rays.push_back(Ray<T>{{std::numeric_limits<T>::quiet_NaN(), 0, 0}, {1, 0, 0}});      // NaN origin
     const Answers<T> batch = in_batch(test.scene, rays);
@@ -699,6 +710,43 @@ TEMPLATE_TEST_CASE("scene: the batch calls give the single-ray answers", "[unit]
   }
 }
 
+// HitNormals::skipped: every field but the normals is the computed answer's, bit for bit, and
+// both normals are (0, 0, 0); single rays and batches alike.
+TEMPLATE_TEST_CASE("scene: hits without normals are the same hits", "[unit]", float, double) {
+  using T = TestType;
+  const auto without_normals = [](SceneHit<T> hit) {
+    hit.geometric_normal = hit.shading_normal = Vec3<T>{0, 0, 0};
+    return hit;
+  };
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    const TestScene<T> test(kernel, Layout::spread);
+    const std::vector<Ray<T>> rays = family_rays(test, "normals", 40);
+    const Answers<T> computed = one_by_one(test.scene, rays);
+    Answers<T> expected = computed;
+    for (auto& hit : expected.closest) {
+      if (hit) hit = without_normals(*hit);
+    }
+    for (auto& hits : expected.all) {
+      for (SceneHit<T>& hit : hits) hit = without_normals(hit);
+    }
+    Answers<T> skipped = computed;  // occluded has no normals to skip
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      skipped.closest[i] = test.scene.intersect(rays[i], raykit::HitNormals::skipped);
+      skipped.all[i] = test.scene.all_hits(rays[i], raykit::HitNormals::skipped);
+    }
+    CHECK(differences(skipped, expected) == 0);
+    const raykit::RayBatch<T> batch{rays.data(), rays.size()};
+    skipped.closest = test.scene.intersect(batch, raykit::HitNormals::skipped);
+    skipped.all = test.scene.all_hits(batch, raykit::HitNormals::skipped);
+    CHECK(differences(skipped, expected) == 0);
+    // the normals computed are unit vectors, so skipping them is visible
+    CHECK(hit_count(computed) * 2 > rays.size());
+    CHECK(differences(computed, expected) == hit_count(computed) + static_cast<std::size_t>(std::count_if(
+        computed.all.begin(), computed.all.end(), [](const auto& hits) { return !hits.empty(); })));
+  }
+}
+
 // ---- [threads]: several threads on one committed scene (ThreadSanitizer runs these,
 // tools/test.sh --thread) ----------------------------------------------------------------------
 
@@ -710,13 +758,7 @@ constexpr std::size_t query_threads = 4;
 // zero-length ray [0, 0] (is the point on the surface) and the parity ray along (3, 5, 7).
 template <class T>
 std::vector<Ray<T>> thread_rays(const TestScene<T>& test) {
-  std::vector<Ray<T>> rays;
-  for (const Family family : families) {
-    for (std::size_t index = 0; index < 12; ++index) {
-      Random random(raykit_test::oracle_seed(), raykit_test::family_id(std::string("scene/threads/") + family_name(family)), index);
-      rays.push_back(make_ray(test, family, random));
-    }
-  }
+  std::vector<Ray<T>> rays = family_rays(test, "threads", 12);
   for (std::size_t index = 0; index < 12; ++index) {
     Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene/threads/contains"), index);
     const Vec3<T> point = index % 2 == 0 ? pick(random, test.vertices) : raykit::convert<T>(random_point<T>(random, 1.5));

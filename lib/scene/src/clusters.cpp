@@ -63,23 +63,23 @@ Clusters cluster_triangles(const TriangleMesh<T>& mesh) {
                        c = convert<double>(mesh.positions[corners[2]]);
     centroids.push_back((a + b + c) / 3.0);
   }
-  Clusters clusters{morton_order(centroids), {}};
+  return Clusters{morton_order(centroids)};
+}
+
+template <class T>
+Box cluster_box(const TriangleMesh<T>& mesh, const Clusters& clusters, std::size_t k) noexcept {
   const std::vector<std::uint32_t>& order = clusters.order;
-  clusters.boxes.reserve(cluster_count(order.size()));
-  for (std::size_t begin = 0; begin < order.size(); begin += triangles_per_cluster) {
-    Box box = empty_box();
-    const std::size_t end = std::min(begin + triangles_per_cluster, order.size());
-    for (std::size_t slot = begin; slot < end; ++slot) {
-      for (const std::uint32_t vertex : mesh.triangles[order[slot]]) {
-        extend(box, convert<double>(mesh.positions[vertex]));
-      }
-    }
-    clusters.boxes.push_back(box);
+  Box box = empty_box();
+  const std::size_t begin = k * triangles_per_cluster, end = std::min(begin + triangles_per_cluster, order.size());
+  for (std::size_t slot = begin; slot < end; ++slot) {
+    for (const std::uint32_t vertex : mesh.triangles[order[slot]]) extend(box, convert<double>(mesh.positions[vertex]));
   }
-  return clusters;
+  return box;
 }
 
 template Clusters cluster_triangles(const TriangleMesh<float>&);
 template Clusters cluster_triangles(const TriangleMesh<double>&);
+template Box cluster_box(const TriangleMesh<float>&, const Clusters&, std::size_t) noexcept;
+template Box cluster_box(const TriangleMesh<double>&, const Clusters&, std::size_t) noexcept;
 
 }  // namespace raykit::scene_detail

@@ -24,16 +24,21 @@ inline constexpr std::size_t triangles_per_cluster = 1;
 }
 
 // A mesh's triangles in clusters: cluster k holds the triangles order[k C .. (k + 1) C)
-// (C = triangles_per_cluster; the last cluster may hold fewer).
+// (C = triangles_per_cluster; the last cluster may hold fewer). No box is stored: cluster_box
+// computes one when Embree's build or the scene's bounding box asks (a stored double box and
+// Embree float bounds cost 80 bytes per triangle, more than the mesh itself).
 struct Clusters {
   std::vector<std::uint32_t> order;  // a permutation of the mesh's triangle indices
-  std::vector<Box> boxes;            // per cluster, in world coordinates, exact (vertex coordinates widened)
 };
 
 // The clusters of a mesh whose indices are valid: its triangles in the Morton order of their
 // centroids (morton_order), cut into runs of triangles_per_cluster. T is float or double.
 template <class T>
 [[nodiscard]] Clusters cluster_triangles(const TriangleMesh<T>& mesh);
+
+// The box of cluster k's vertices, in world coordinates, exact (the coordinates widened to double).
+template <class T>
+[[nodiscard]] Box cluster_box(const TriangleMesh<T>& mesh, const Clusters& clusters, std::size_t k) noexcept;
 
 // The indices 0 .. centroids.size() - 1 sorted by the Morton code of each centroid within the
 // centroids' bounding box (10 bits per axis; ties by index, so the order is deterministic).

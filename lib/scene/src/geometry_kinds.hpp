@@ -92,7 +92,7 @@ bool offer_whole(QueryContext<T>& context, std::uint32_t geometry, T t) noexcept
 
 template <class T>
 [[nodiscard]] std::size_t primitive_count(const MeshGeometry<T>& mesh) noexcept {
-  return mesh.clusters.boxes.size();
+  return cluster_count(mesh.clusters.order.size());
 }
 template <class T>
 [[nodiscard]] std::size_t primitive_count(const SphereGeometry<T>&) noexcept {
@@ -111,7 +111,7 @@ template <class T>
 
 template <class T>
 [[nodiscard]] Box world_box(const MeshGeometry<T>& mesh, std::uint32_t cluster) noexcept {
-  return mesh.clusters.boxes[cluster];
+  return cluster_box(mesh.mesh, mesh.clusters, cluster);
 }
 template <class T>
 [[nodiscard]] Box world_box(const SphereGeometry<T>& kind, std::uint32_t) noexcept {
@@ -229,7 +229,7 @@ template <class T>
 struct Geometry {
   std::uint32_t id = 0;
   Shape<T> shape;
-  std::vector<RTCBounds> embree_bounds;  // per Embree primitive, in Embree space (commit)
+  const EmbreeSpace* space = nullptr;  // the scene's, for Embree's bounds callback (set at commit)
 
   [[nodiscard]] PrimitiveKind kind() const noexcept {
     return static_cast<PrimitiveKind>(shape.index());  // Shape lists the kinds in order
@@ -254,10 +254,12 @@ bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T
 }
 
 template <class T>
-[[nodiscard]] SceneHit<T> make_hit(const Geometry<T>& geometry, const Candidate<T>& candidate,
-                                   const Ray<T>& ray) noexcept {
+[[nodiscard]] SceneHit<T> make_hit(const Geometry<T>& geometry, const Candidate<T>& candidate, const Ray<T>& ray,
+                                   HitNormals wanted) noexcept {
   const Normals<T> normals =
-      std::visit([&](const auto& kind) { return normal_at(kind, candidate, ray); }, geometry.shape);
+      wanted == HitNormals::skipped
+          ? Normals<T>{Vec3<T>{0, 0, 0}, Vec3<T>{0, 0, 0}}
+          : std::visit([&](const auto& kind) { return normal_at(kind, candidate, ray); }, geometry.shape);
   return {candidate.t,  candidate.geometry, candidate.primitive, candidate.b0,    candidate.b1,
           candidate.b2, normals.geometric,  normals.shading,     geometry.kind()};
 }

@@ -65,7 +65,7 @@ template <class T>
 template <class T>
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
   const auto* geometry = static_cast<const Geometry<T>*>(args->geometryUserPtr);
-  *args->bounds_o = geometry->embree_bounds[args->primID];
+  *args->bounds_o = geometry->space->bounds(world_box(*geometry, args->primID));
 }
 
 // After a changed answer: shrink Embree's tfar (closest), or stop the traversal (any).
@@ -231,14 +231,10 @@ struct Scene<T>::Impl {
       finish(scene, embree.get(), geometry);
       return;
     }
-    geometry.embree_bounds.clear();
-    for (std::size_t primitive = 0; primitive < primitives; ++primitive) {
-      const scene_detail::Box box = scene_detail::world_box(geometry, static_cast<std::uint32_t>(primitive));
-      geometry.embree_bounds.push_back(space.bounds(box));
-    }
+    geometry.space = &space;  // the bounds callback maps each primitive's box when Embree builds
     const scene_detail::EmbreeGeometry embree(rtcNewGeometry(handle, RTC_GEOMETRY_TYPE_USER));
     device.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_USER)");
-    rtcSetGeometryUserPrimitiveCount(embree.get(), static_cast<unsigned>(geometry.embree_bounds.size()));
+    rtcSetGeometryUserPrimitiveCount(embree.get(), static_cast<unsigned>(primitives));
     rtcSetGeometryBoundsFunction(embree.get(), &scene_detail::bounds_callback<T>, nullptr);
     rtcSetGeometryIntersectFunction(embree.get(), &scene_detail::intersect_callback<T>);
     rtcSetGeometryOccludedFunction(embree.get(), &scene_detail::occluded_callback<T>);
@@ -341,13 +337,13 @@ struct Scene<T>::Impl {
 
   // The queries. Their caller holds a scene_detail::GradualUnderflow (gradual_underflow.hpp)
   // throughout: one per single-ray call, one per range of a batch.
-  [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray) const {
+  [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray, HitNormals normals) const {
     if (!is_valid(ray)) return std::nullopt;
     Context context(ray, kernel, scene_detail::Mode::closest);
     trace(context);
     const auto closest = context.closest.answer();
     if (!closest) return std::nullopt;
-    return scene_detail::make_hit(*geometries[closest->geometry], *closest, ray);
+    return scene_detail::make_hit(*geometries[closest->geometry], *closest, ray, normals);
   }
 
   [[nodiscard]] bool occluded(const Ray<T>& ray) const {
@@ -357,7 +353,7 @@ struct Scene<T>::Impl {
     return context.found;
   }
 
-  [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const {
+  [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray, HitNormals normals) const {
     std::vector<SceneHit<T>> result;
     if (!is_valid(ray)) return result;
     Context context(ray, kernel, scene_detail::Mode::all);
@@ -370,7 +366,7 @@ struct Scene<T>::Impl {
     };
     hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
     result.reserve(hits.size());
-    for (const auto& hit : hits) result.push_back(scene_detail::make_hit(*geometries[hit.geometry], hit, ray));
+    for (const auto& hit : hits) result.push_back(scene_detail::make_hit(*geometries[hit.geometry], hit, ray, normals));
     return result;
   }
 };
@@ -475,11 +471,11 @@ PrimitiveKind Scene<T>::kind(std::uint32_t geometry) const {
 }
 
 template <class T>
-std::optional<SceneHit<T>> Scene<T>::intersect(const Ray<T>& ray) const {
+std::optional<SceneHit<T>> Scene<T>::intersect(const Ray<T>& ray, HitNormals normals) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
   const scene_detail::GradualUnderflow ieee_subnormals;
-  return impl.intersect(ray);
+  return impl.intersect(ray, normals);
 }
 
 template <class T>
@@ -491,18 +487,19 @@ bool Scene<T>::occluded(const Ray<T>& ray) const {
 }
 
 template <class T>
-std::vector<SceneHit<T>> Scene<T>::all_hits(const Ray<T>& ray) const {
+std::vector<SceneHit<T>> Scene<T>::all_hits(const Ray<T>& ray, HitNormals normals) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
   const scene_detail::GradualUnderflow ieee_subnormals;
-  return impl.all_hits(ray);
+  return impl.all_hits(ray, normals);
 }
 
 template <class T>
-std::vector<std::optional<SceneHit<T>>> Scene<T>::intersect(RayBatch<T> rays) const {
+std::vector<std::optional<SceneHit<T>>> Scene<T>::intersect(RayBatch<T> rays, HitNormals normals) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
-  return for_each_ray<T, std::optional<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.intersect(ray); });
+  return for_each_ray<T, std::optional<SceneHit<T>>>(rays,
+                                                     [&](const Ray<T>& ray) { return impl.intersect(ray, normals); });
 }
 
 template <class T>
@@ -515,10 +512,10 @@ std::vector<std::uint8_t> Scene<T>::occluded(RayBatch<T> rays) const {
 }
 
 template <class T>
-std::vector<std::vector<SceneHit<T>>> Scene<T>::all_hits(RayBatch<T> rays) const {
+std::vector<std::vector<SceneHit<T>>> Scene<T>::all_hits(RayBatch<T> rays, HitNormals normals) const {
   const Impl& impl = require(impl_);
   impl.require_committed();
-  return for_each_ray<T, std::vector<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.all_hits(ray); });
+  return for_each_ray<T, std::vector<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.all_hits(ray, normals); });
 }
 
 template class Scene<float>;

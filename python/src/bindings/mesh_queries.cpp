@@ -53,7 +53,7 @@ class MeshQueries {
     require_length(barycentric, rays.count(), "barycentric");
     const Scene<T>& queried = scene(kernel);
     parallel_for_each(rays.count(), [&](std::size_t i) {
-      const auto hit = queried.intersect(rays[i]);
+      const auto hit = queried.intersect(rays[i], raykit::HitNormals::skipped);
       constexpr T nan = std::numeric_limits<T>::quiet_NaN();
       t(i) = hit ? hit->t : std::numeric_limits<T>::infinity();
       triangle(i) = hit ? static_cast<std::int64_t>(hit->primitive) : -1;
@@ -73,7 +73,8 @@ class MeshQueries {
   nb::tuple all_hits(const RayArrays<T>& rays, Kernel kernel) const {
     const Scene<T>& queried = scene(kernel);
     std::vector<std::vector<raykit::SceneHit<T>>> per_ray(rays.count());
-    parallel_for_each(rays.count(), [&](std::size_t i) { per_ray[i] = queried.all_hits(rays[i]); });
+    parallel_for_each(rays.count(),
+                      [&](std::size_t i) { per_ray[i] = queried.all_hits(rays[i], raykit::HitNormals::skipped); });
     std::size_t total = 0;
     for (const auto& hits : per_ray) total += hits.size();
     std::vector<std::int64_t> ray_index, triangle;
@@ -109,8 +110,8 @@ class MeshQueries {
     const Scene<T>& half_open = scene(Kernel::exact_half_open);
     parallel_for_each(points.shape(0), [&](std::size_t i) {
       const raykit::Vec3<T> point = rows[i];
-      out(i) = is_on_surface(exact, point) ||
-               half_open.all_hits(Ray<T>{point, parity_direction<T>, 0, std::numeric_limits<T>::infinity()}).size() % 2 == 1;
+      const Ray<T> parity_ray{point, parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
+      out(i) = is_on_surface(exact, point) || half_open.all_hits(parity_ray, raykit::HitNormals::skipped).size() % 2 == 1;
     });
   }
 

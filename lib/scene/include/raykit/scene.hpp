@@ -105,6 +105,12 @@ enum class Kernel { moller_trumbore, watertight, exact, exact_half_open, embree_
 
 enum class PrimitiveKind : std::uint8_t { triangle, sphere, plane, polygon };
 
+// Whether intersect and all_hits compute a hit's normals. skipped: both normals are (0, 0, 0)
+// and every other field is what computed gives, bit for bit. For callers that read t, the ids
+// and the barycentrics only (the Python package): the normals are normalised in long double,
+// a measurable part of a query (docs/performance.md).
+enum class HitNormals : std::uint8_t { computed, skipped };
+
 template <class T>
 struct SceneHit {
   T t;                      // the routine's t, bit for bit (embree_native: Embree's, mapped)
@@ -150,19 +156,22 @@ class Scene {
   [[nodiscard]] PrimitiveKind kind(std::uint32_t geometry) const;
 
   // Closest hit in [tmin, tmax]; equal t: the smaller (geometry, primitive).
-  [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray) const;
+  [[nodiscard]] std::optional<SceneHit<T>> intersect(const Ray<T>& ray,
+                                                     HitNormals normals = HitNormals::computed) const;
   // Any hit in [tmin, tmax].
   [[nodiscard]] bool occluded(const Ray<T>& ray) const;
   // Every crossing in [tmin, tmax], sorted by t then (geometry, primitive). With
   // exact_half_open each crossing of a closed surface is reported exactly once.
-  [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray) const;
+  [[nodiscard]] std::vector<SceneHit<T>> all_hits(const Ray<T>& ray, HitNormals normals = HitNormals::computed) const;
 
   // Batches: the same answers as the single-ray calls, in ray order, on all cores (TBB
   // parallel_for; each answer depends on its ray only, so the result is deterministic).
   // std::invalid_argument for rays == nullptr with count > 0.
-  [[nodiscard]] std::vector<std::optional<SceneHit<T>>> intersect(RayBatch<T> rays) const;
+  [[nodiscard]] std::vector<std::optional<SceneHit<T>>> intersect(RayBatch<T> rays,
+                                                                  HitNormals normals = HitNormals::computed) const;
   [[nodiscard]] std::vector<std::uint8_t> occluded(RayBatch<T> rays) const;  // 1 = occluded
-  [[nodiscard]] std::vector<std::vector<SceneHit<T>>> all_hits(RayBatch<T> rays) const;
+  [[nodiscard]] std::vector<std::vector<SceneHit<T>>> all_hits(RayBatch<T> rays,
+                                                               HitNormals normals = HitNormals::computed) const;
 
  private:
   struct Impl;
