@@ -68,7 +68,7 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
   }
   $1 == "triangles" { triangles[$2] = $3 }
   $1 == "peak" { peak[$2, $3] = $4; if (!(($2, $3) in seen)) { seen[$2, $3] = 1; order[$2] = order[$2] "\t" $3 } }
-  $1 == "build" { build[$2, $3] = $4; commit[$2, $3] = $5 }
+  $1 == "build" { build[$2, $3] = $4; commit[$2, $3] = $5; held[$2, $3] = $6 }
   # 1 thread: rays per CPU second of the thread; 2 threads: rays per wall-clock second
   $1 == "rays" { speed[$2, $3, $4, $5, $6] = $6 == 1 ? $10 : $7; hits[$2, $3, $4, $5, $6] = $8 }
   END {
@@ -77,16 +77,16 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
       mesh = mesh_list[m]
       count = split(substr(order[mesh], 2), engines, "\t")
       printf "\n#### %s (%s triangles): closest hit, %d x %d camera rays\n\n", mesh, triangles[mesh], side, side
-      print "| engine | 1 thread Mrays/CPU-s | 2 threads Mrays/s | x embree_native | x rtcIntersect1 | hits | build s | commit() s | peak MB |"
-      print "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+      print "| engine | 1 thread Mrays/CPU-s | 2 threads Mrays/s | x embree_native | x rtcIntersect1 | hits | build s | commit() s | held MB | peak MB |"
+      print "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
       for (i = 1; i <= count; ++i) {
         e = engines[i]; k = mesh SUBSEP e SUBSEP "closest" SUBSEP "camera"
         native = mesh SUBSEP reference(e, "scene embree_native") SUBSEP "closest" SUBSEP "camera" SUBSEP 1
         direct = mesh SUBSEP "embree rtcIntersect1" SUBSEP "closest" SUBSEP "camera" SUBSEP 1
-        printf "| %s | %s | %s | %s | %s | %s | %s | %s | %.0f |\n", e, mrays(k SUBSEP 1), mrays(k SUBSEP 2),
+        printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f |\n", e, mrays(k SUBSEP 1), mrays(k SUBSEP 2),
                ratio(k SUBSEP 1, native), ratio(k SUBSEP 1, direct), ((k SUBSEP 1) in hits) ? hits[k, 1] : "-",
                ((mesh, e) in build) ? sprintf("%.3f", build[mesh, e]) : "-",
-               commit_seconds(mesh, e), peak[mesh, e] / 1024
+               commit_seconds(mesh, e), ((mesh, e) in held) ? sprintf("%.0f", held[mesh, e]) : "-", peak[mesh, e] / 1024
       }
       printf "\n#### %s: any hit (occluded), camera rays and %d inside rays of length 0.1 x diagonal\n\n", mesh, side * side
       print "| engine | camera 1 thread | camera 2 threads | inside 1 thread | inside 2 threads | x embree_native | x rtcOccluded1 | inside hits |"
@@ -101,5 +101,5 @@ awk -F'\t' -v side="${RAYKIT_BENCH_SIDE:-512}" '
                mrays(n SUBSEP 2), ratio(n SUBSEP 1, native), ratio(n SUBSEP 1, direct), hits[n, 1]
       }
     }
-    print "\nMillions of rays per second, best of '"${RAYKIT_BENCH_REPEATS:-3}"' runs: 1 thread per second of the thread'"'"'s CPU time (robust to other load on the machine), 2 threads (task_arena(2) + parallel_reduce) per wall-clock second (so other load on the machine slows them). Ratios: 1 thread (any hit: inside rays) to raykit::Scene embree_native of the same precision (CGAL: double) and to plain Embree rtcIntersect1 / rtcOccluded1 (the rows embree rtcIntersect1 / rtcOccluded1).\nbuild s: from the mesh in memory to a structure that answers queries (raykit::Scene: add() + commit(); Embree: buffers + rtcCommitScene; CGAL: Triangle_3s + tree.build()), with Embree'"'"'s and TBB'"'"'s build threads on every core; peak MB: the whole process (maximum resident set of /usr/bin/time -v), mesh and rays included (the row mesh + rays only is that part alone)."
+    print "\nMillions of rays per second, best of '"${RAYKIT_BENCH_REPEATS:-3}"' runs: 1 thread per second of the thread'"'"'s CPU time (robust to other load on the machine), 2 threads (task_arena(2) + parallel_reduce) per wall-clock second (so other load on the machine slows them). Ratios: 1 thread (any hit: inside rays) to raykit::Scene embree_native of the same precision (CGAL: double) and to plain Embree rtcIntersect1 / rtcOccluded1 (the rows embree rtcIntersect1 / rtcOccluded1).\nbuild s: from the mesh in memory to a structure that answers queries (raykit::Scene: add() + commit(); Embree: buffers + rtcCommitScene; CGAL: Triangle_3s + tree.build()), with Embree'"'"'s and TBB'"'"'s build threads on every core; held MB: the resident memory the built engine added (its structures once built, the rays and mesh excluded); peak MB: the whole process (maximum resident set of /usr/bin/time -v), mesh and rays included (the row mesh + rays only is that part alone)."
   }' "$results"

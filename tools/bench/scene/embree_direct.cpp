@@ -1,6 +1,7 @@
 #include "embree_direct.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -68,6 +69,55 @@ Tally for_each_packet(const raykit::Ray<float>* rays, std::size_t count, Answer 
   return tally;
 }
 
+// Embree sets tfar to -inf for an occluded ray.
+Tally any_hits(RTCScene scene, const raykit::Ray<float>* rays, std::size_t count) {
+  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
+    RTCRay query = embree_ray(ray);
+    rtcOccluded1(scene, &context, &query);
+    return Tally{query.tfar < 0 ? 1u : 0u, 0};
+  });
+}
+Tally closest_hits(RTCScene scene, const raykit::Ray<float>* rays, std::size_t count) {
+  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
+    RTCRayHit query{};
+    query.ray = embree_ray(ray);
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &query);
+    return query.hit.geomID != RTC_INVALID_GEOMETRY_ID ? Tally{1, query.ray.tfar} : Tally{};
+  });
+}
+
+void check_device(RTCDevice device, const char* call) {
+  const RTCError error = rtcGetDeviceError(device);
+  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string(call) + " failed: Embree error " + std::to_string(error));
+}
+
+// The callbacks of EmbreeUser (rtcIntersect1 / rtcOccluded1 only: N = 1).
+void user_bounds(const RTCBoundsFunctionArguments* args) {
+  *args->bounds_o = static_cast<const EmbreeUser*>(args->geometryUserPtr)->bounds(args->primID);
+}
+raykit::Ray<float> caller_ray(const RTCRay& ray) {
+  return {{ray.org_x, ray.org_y, ray.org_z}, {ray.dir_x, ray.dir_y, ray.dir_z}, ray.tnear, ray.tfar};
+}
+void user_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  auto& query = *reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const auto hit = static_cast<const EmbreeUser*>(args->geometryUserPtr)->hit(caller_ray(query.ray), args->primID);
+  if (!hit) return;
+  query.ray.tfar = hit->t;
+  query.hit.u = hit->b1;
+  query.hit.v = hit->b2;
+  query.hit.geomID = args->geomID;
+  query.hit.primID = args->primID;
+}
+void user_occluded(const RTCOccludedFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  auto& ray = *reinterpret_cast<RTCRay*>(args->ray);
+  if (static_cast<const EmbreeUser*>(args->geometryUserPtr)->hit(caller_ray(ray), args->primID)) {
+    ray.tfar = -std::numeric_limits<float>::infinity();
+  }
+}
+
 }  // namespace
 
 EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
@@ -106,19 +156,10 @@ EmbreeDirect::~EmbreeDirect() {
   rtcReleaseDevice(device_);
 }
 
-void EmbreeDirect::check(const char* call) const {
-  const RTCError error = rtcGetDeviceError(device_);
-  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string(call) + " failed: Embree error " + std::to_string(error));
-}
+void EmbreeDirect::check(const char* call) const { check_device(device_, call); }
 
 Tally EmbreeDirect::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
-  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
-    RTCRayHit query{};
-    query.ray = embree_ray(ray);
-    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_, &context, &query);
-    return query.hit.geomID != RTC_INVALID_GEOMETRY_ID ? Tally{1, query.ray.tfar} : Tally{};
-  });
+  return closest_hits(scene_, rays, count);
 }
 
 Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count) const {
@@ -134,14 +175,7 @@ Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count)
   });
 }
 
-// Embree sets tfar to -inf for an occluded ray.
-Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const {
-  return for_each_ray(rays, count, [&](RTCIntersectContext& context, const raykit::Ray<float>& ray) {
-    RTCRay query = embree_ray(ray);
-    rtcOccluded1(scene_, &context, &query);
-    return Tally{query.tfar < 0 ? 1u : 0u, 0};
-  });
-}
+Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(scene_, rays, count); }
 
 Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) const {
   return for_each_packet<RTCRay16>(rays, count, [&](RTCIntersectContext& context, RTCRay16& packet, int* valid,
@@ -152,5 +186,53 @@ Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) con
     return tally;
   });
 }
+
+EmbreeUser::EmbreeUser(const ObjMesh& mesh, Method method) : method_(method) {
+  device_ = rtcNewDevice(nullptr);
+  if (device_ == nullptr) throw std::runtime_error("rtcNewDevice failed");
+  const auto start = Clock::now();
+  for (const auto& corners : mesh.triangles) {
+    const raykit::Triangle<float> triangle{raykit::convert<float>(mesh.positions[corners[0]]),
+                                           raykit::convert<float>(mesh.positions[corners[1]]),
+                                           raykit::convert<float>(mesh.positions[corners[2]])};
+    triangles_.push_back(triangle);
+    const auto lowest = [&](auto axis) { return std::min({triangle.a.*axis, triangle.b.*axis, triangle.c.*axis}); };
+    const auto highest = [&](auto axis) { return std::max({triangle.a.*axis, triangle.b.*axis, triangle.c.*axis}); };
+    using V = raykit::Vec3<float>;
+    bounds_.push_back(RTCBounds{lowest(&V::x), lowest(&V::y), lowest(&V::z), 0, highest(&V::x), highest(&V::y),
+                                highest(&V::z), 0});
+  }
+  scene_ = rtcNewScene(device_);
+  check_device(device_, "rtcNewScene");
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+  check_device(device_, "rtcNewGeometry");
+  rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(triangles_.size()));
+  rtcSetGeometryUserData(geometry, this);
+  rtcSetGeometryBoundsFunction(geometry, &user_bounds, nullptr);
+  rtcSetGeometryIntersectFunction(geometry, &user_intersect);
+  rtcSetGeometryOccludedFunction(geometry, &user_occluded);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene_);
+  check_device(device_, "rtcCommitScene");
+  build_seconds_ = seconds_since(start);
+}
+
+EmbreeUser::~EmbreeUser() {
+  if (scene_ != nullptr) rtcReleaseScene(scene_);
+  rtcReleaseDevice(device_);
+}
+
+std::optional<raykit::TriangleHit<float>> EmbreeUser::hit(const raykit::Ray<float>& ray, unsigned index) const {
+  const raykit::Triangle<float>& triangle = triangles_[index];
+  return method_ == Method::exact ? raykit::intersect(ray, triangle, raykit::exact)
+                                  : raykit::intersect(ray, triangle, raykit::moller_trumbore);
+}
+
+Tally EmbreeUser::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
+  return closest_hits(scene_, rays, count);
+}
+Tally EmbreeUser::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(scene_, rays, count); }
 
 }  // namespace raykit_bench

@@ -1,11 +1,20 @@
-// Plain Embree used directly, the first anchor: the mesh as Embree's own triangle geometry
-// (RTC_GEOMETRY_TYPE_TRIANGLE, float vertices in world coordinates, no callbacks), queried with
-// rtcIntersect1 / rtcIntersect16 and rtcOccluded1 / rtcOccluded16 on float rays.
+// Plain Embree used directly, the anchors of the scene benchmark, on float rays:
+//   EmbreeDirect: the mesh as Embree's own triangle geometry (RTC_GEOMETRY_TYPE_TRIANGLE, float
+//     vertices in world coordinates, no callbacks), queried with rtcIntersect1 / rtcIntersect16
+//     and rtcOccluded1 / rtcOccluded16;
+//   EmbreeUser: the mesh as one Embree user geometry with a primitive per triangle (the layout
+//     raykit::Scene uses), whose callbacks test the triangle with a raykit method on Embree's
+//     own ray (no mapping, no normals, no tie rule): the cost of Embree's user-geometry path
+//     itself, between raw Embree and raykit::Scene.
 #pragma once
 
 #include <embree3/rtcore.h>
 
+#include <optional>
+#include <vector>
+
 #include <raykit/ray.hpp>
+#include <raykit/triangle.hpp>
 
 #include "../obj_reader.hpp"
 #include "tally.hpp"
@@ -31,6 +40,31 @@ class EmbreeDirect {
  private:
   void check(const char* call) const;
 
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  double build_seconds_ = 0;
+};
+
+class EmbreeUser {
+ public:
+  enum class Method { moller_trumbore, exact };
+  EmbreeUser(const ObjMesh& mesh, Method method);
+  ~EmbreeUser();
+  EmbreeUser(const EmbreeUser&) = delete;
+  EmbreeUser& operator=(const EmbreeUser&) = delete;
+
+  [[nodiscard]] double build_seconds() const { return build_seconds_; }
+  Tally closest1(const raykit::Ray<float>* rays, std::size_t count) const;
+  Tally any1(const raykit::Ray<float>* rays, std::size_t count) const;
+
+  // For the callbacks: triangle `index` decided on `ray` by the method.
+  [[nodiscard]] std::optional<raykit::TriangleHit<float>> hit(const raykit::Ray<float>& ray, unsigned index) const;
+  [[nodiscard]] const RTCBounds& bounds(unsigned index) const { return bounds_[index]; }
+
+ private:
+  std::vector<raykit::Triangle<float>> triangles_;
+  std::vector<RTCBounds> bounds_;
+  Method method_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   double build_seconds_ = 0;

@@ -2,8 +2,12 @@
 // `/usr/bin/time -v` measures its peak memory (tools/bench/run-scenes.sh runs them all and prints
 // the tables). Not a test; numbers only.
 //
-//   raykit-scene-bench MESH scene KERNEL PRECISION   raykit::Scene<float|double> with a Kernel
+//   raykit-scene-bench MESH scene KERNEL PRECISION [skip-normals]
+//                                                    raykit::Scene<float|double> with a Kernel;
+//                                                    skip-normals: closest hit with HitNormals::skipped
 //   raykit-scene-bench MESH embree [robust]          plain Embree (embree_direct.hpp)
+//   raykit-scene-bench MESH embree-user METHOD       Embree user geometry, a raykit method
+//                                                    (moller_trumbore | exact) on Embree's ray
 //   raykit-scene-bench MESH cgal                     CGAL's AABB_tree (cgal_aabb.hpp)
 //   raykit-scene-bench MESH none                     loads the mesh and makes the rays only
 //
@@ -11,6 +15,7 @@
 // set (default 512); each figure is the best of RAYKIT_BENCH_REPEATS runs (default 3), on 1 and
 // on 2 threads (tally.hpp). Output: tab-separated lines
 //   build  <mesh> <engine> <seconds> <seconds of Scene::commit() alone, -1 for the anchors>
+//          <MB of resident memory the built engine added (tally.hpp resident_megabytes)>
 //   rays   <mesh> <engine> <closest|any> <camera|inside> <threads> <rays per second> <hits> <sum of t>
 //          <rays per CPU second of the calling thread (1 thread only; 0 otherwise)>
 #include <cstdio>
@@ -60,9 +65,9 @@ class Benchmark {
   Benchmark(std::string mesh_name, int repeats) : mesh_(std::move(mesh_name)), repeats_(repeats) {}
 
   // seconds: from the mesh in memory to a structure that answers queries (every engine);
-  // commit: raykit::Scene::commit() alone.
-  void build(const std::string& engine, double seconds, double commit = -1) const {
-    std::printf("build\t%s\t%s\t%.4f\t%.4f\n", mesh_.c_str(), engine.c_str(), seconds, commit);
+  // commit: raykit::Scene::commit() alone; held: the resident MB the built engine added.
+  void build(const std::string& engine, double seconds, double held, double commit = -1) const {
+    std::printf("build\t%s\t%s\t%.4f\t%.4f\t%.1f\n", mesh_.c_str(), engine.c_str(), seconds, commit, held);
     std::fflush(stdout);
   }
 
@@ -108,37 +113,57 @@ RaySets<T> sets_in(const RaySets<double>& rays) {
 }
 
 template <class T>
-void run_scene(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double>& all, const std::string& kernel) {
+void run_scene(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double>& all, const std::string& kernel,
+               raykit::HitNormals normals) {
   const RaySets<T> rays = sets_in<T>(all);
-  const SceneEngine<T> engine(mesh, kernel_named(kernel));
-  const std::string name = "scene " + kernel + (sizeof(T) == 4 ? " float" : " double");
-  bench.build(name, engine.build_seconds(), engine.commit_seconds());
+  const double before = resident_megabytes();
+  const SceneEngine<T> engine(mesh, kernel_named(kernel), normals);
+  const double held = resident_megabytes() - before;
+  const std::string name = "scene " + kernel + (sizeof(T) == 4 ? " float" : " double") +
+                           (normals == raykit::HitNormals::skipped ? " skip-normals" : "");
+  bench.build(name, engine.build_seconds(), held, engine.commit_seconds());
   bench.queries(name, rays, [&](const raykit::Ray<T>* r, std::size_t n) { return engine.closest(r, n); },
                 [&](const raykit::Ray<T>* r, std::size_t n) { return engine.any(r, n); });
 }
 
 void run_embree(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double>& all, bool robust) {
   const RaySets<float> rays = sets_in<float>(all);
+  const double before = resident_megabytes();
   const EmbreeDirect engine(mesh, robust);
+  const double held = resident_megabytes() - before;
   const std::string prefix = robust ? "embree robust " : "embree ";
-  for (const char* packet : {"rtcIntersect1", "rtcIntersect16"}) bench.build(prefix + packet, engine.build_seconds());
+  for (const char* packet : {"rtcIntersect1", "rtcIntersect16"}) bench.build(prefix + packet, engine.build_seconds(), held);
   bench.queries(prefix + "rtcIntersect1", rays, [&](const auto* r, std::size_t n) { return engine.closest1(r, n); },
                 [&](const auto* r, std::size_t n) { return engine.any1(r, n); });
   bench.queries(prefix + "rtcIntersect16", rays, [&](const auto* r, std::size_t n) { return engine.closest16(r, n); },
                 [&](const auto* r, std::size_t n) { return engine.any16(r, n); });
 }
 
+void run_embree_user(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double>& all, const std::string& method) {
+  const RaySets<float> rays = sets_in<float>(all);
+  const double before = resident_megabytes();
+  const EmbreeUser engine(mesh, method == "exact" ? EmbreeUser::Method::exact : EmbreeUser::Method::moller_trumbore);
+  const double held = resident_megabytes() - before;
+  const std::string name = "embree user " + method;
+  bench.build(name, engine.build_seconds(), held);
+  bench.queries(name, rays, [&](const auto* r, std::size_t n) { return engine.closest1(r, n); },
+                [&](const auto* r, std::size_t n) { return engine.any1(r, n); });
+}
+
 void run_cgal(const Benchmark& bench, const ObjMesh& mesh, const RaySets<double>& rays) {
+  const double before = resident_megabytes();
   const CgalAabbTree engine(mesh);
-  bench.build("cgal AABB_tree", engine.build_seconds());
+  const double held = resident_megabytes() - before;
+  bench.build("cgal AABB_tree", engine.build_seconds(), held);
   bench.queries("cgal AABB_tree", rays, [&](const auto* r, std::size_t n) { return engine.closest(r, n); },
                 [&](const auto* r, std::size_t n) { return engine.any(r, n); });
 }
 
 int usage() {
   std::fprintf(stderr,
-               "usage: raykit-scene-bench MESH scene KERNEL float|double\n"
+               "usage: raykit-scene-bench MESH scene KERNEL float|double [skip-normals]\n"
                "       raykit-scene-bench MESH embree [robust]\n"
+               "       raykit-scene-bench MESH embree-user moller_trumbore|exact\n"
                "       raykit-scene-bench MESH cgal|none\n"
                "MESH: bunny | bunny-x16; KERNEL: moller_trumbore | watertight | exact | exact_half_open | embree_native\n");
   return 2;
@@ -151,8 +176,11 @@ int main(int argc, char** argv) {
   if (args.size() < 2) return usage();
   try {
     const std::string& engine = args[1];
-    const bool valid = (engine == "scene" && args.size() == 4 && (args[3] == "float" || args[3] == "double")) ||
+    const bool scene_arguments = (args.size() == 4 || (args.size() == 5 && args[4] == "skip-normals")) &&
+                                 (args[3] == "float" || args[3] == "double");
+    const bool valid = (engine == "scene" && scene_arguments) ||
                        (engine == "embree" && (args.size() == 2 || (args.size() == 3 && args[2] == "robust"))) ||
+                       (engine == "embree-user" && args.size() == 3 && (args[2] == "moller_trumbore" || args[2] == "exact")) ||
                        ((engine == "cgal" || engine == "none") && args.size() == 2);
     if (!valid) return usage();
     if (engine == "scene") kernel_named(args[2]);  // an unknown kernel fails before the work
@@ -162,9 +190,11 @@ int main(int argc, char** argv) {
     const RaySets<double> rays{camera_rays(mesh, side), inside_rays(mesh, static_cast<std::size_t>(side) * side)};
     std::fprintf(stderr, "%s: %zu triangles, %zu camera and %zu inside rays\n", args[0].c_str(), mesh.triangles.size(),
                  rays.camera.size(), rays.inside.size());
-    if (engine == "scene" && args[3] == "float") run_scene<float>(bench, mesh, rays, args[2]);
-    if (engine == "scene" && args[3] == "double") run_scene<double>(bench, mesh, rays, args[2]);
+    const raykit::HitNormals normals = args.size() == 5 ? raykit::HitNormals::skipped : raykit::HitNormals::computed;
+    if (engine == "scene" && args[3] == "float") run_scene<float>(bench, mesh, rays, args[2], normals);
+    if (engine == "scene" && args[3] == "double") run_scene<double>(bench, mesh, rays, args[2], normals);
     if (engine == "embree") run_embree(bench, mesh, rays, args.size() == 3);
+    if (engine == "embree-user") run_embree_user(bench, mesh, rays, args[2]);
     if (engine == "cgal") run_cgal(bench, mesh, rays);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raykit-scene-bench: %s\n", error.what());

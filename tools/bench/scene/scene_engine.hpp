@@ -12,7 +12,8 @@ template <class T>
 class SceneEngine {
  public:
   // Build = Scene::add (validation, Morton order of the clusters) + Scene::commit (the BVH).
-  SceneEngine(const ObjMesh& obj, raykit::Kernel kernel) : scene_(kernel) {
+  SceneEngine(const ObjMesh& obj, raykit::Kernel kernel, raykit::HitNormals normals = raykit::HitNormals::computed)
+      : scene_(kernel), normals_(normals) {
     raykit::TriangleMesh<T> mesh;
     for (const auto& p : obj.positions) mesh.positions.push_back(raykit::convert<T>(p));
     mesh.triangles = obj.triangles;
@@ -30,7 +31,7 @@ class SceneEngine {
   Tally closest(const raykit::Ray<T>* rays, std::size_t count) const {
     Tally tally;
     for (std::size_t i = 0; i < count; ++i) {
-      if (const auto hit = scene_.intersect(rays[i])) tally = tally + Tally{1, hit->t};
+      if (const auto hit = scene_.intersect(rays[i], normals_)) tally = tally + Tally{1, hit->t};
     }
     return tally;
   }
@@ -42,6 +43,7 @@ class SceneEngine {
 
  private:
   raykit::Scene<T> scene_;
+  raykit::HitNormals normals_;  // of closest()
   double build_seconds_ = 0, commit_seconds_ = 0;
 };
 

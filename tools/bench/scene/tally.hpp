@@ -10,7 +10,10 @@
 #include <chrono>
 #include <ctime>
 #include <cstddef>
+#include <fstream>
 #include <functional>
+
+#include <unistd.h>
 
 namespace raykit_bench {
 
@@ -34,6 +37,16 @@ inline double thread_cpu_seconds() {
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// The process's resident memory now, in MB (/proc/self/statm): its growth over an engine's
+// construction is what the engine holds once built (build temporaries Embree has freed are not
+// counted, unlike the process's peak).
+inline double resident_megabytes() {
+  std::ifstream statm("/proc/self/statm");
+  double total_pages = 0, resident_pages = 0;
+  statm >> total_pages >> resident_pages;
+  return resident_pages * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 struct Throughput {
