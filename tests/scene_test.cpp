@@ -39,6 +39,7 @@
 
 #include "embree_device.hpp"  // lib/scene/src: the Embree error handling, tested directly
 #include "raykit/scene.hpp"
+#include "raykit/triangle/closest_point.hpp"
 #include "support/closed_meshes.hpp"
 #include "support/hexfloat.hpp"
 #include "support/off_reader.hpp"
@@ -1276,4 +1277,230 @@ TEST_CASE("scene: coordinates near double's range agree with brute force", "[uni
       CHECK((scene.intersect(rays[0])->t == 1 && scene.intersect(rays[0])->geometry == 0));
     }
   }
+}
+
+// ---- closest_point -----------------------------------------------------------------------------
+
+namespace {
+
+// The query points of the closest_point tests, `count` per family: on and near random triangles
+// (offsets from 2^-40 to 1 of the scene's size, along and across the surface), exactly at
+// vertices, anywhere in the scene's box, and far away (10^3 to 10^30 scene sizes, and beyond
+// 2^100, where the scene tests every primitive).
+template <class T>
+std::vector<Vec3<T>> query_points(const std::vector<raykit::Triangle<T>>& triangles, const std::vector<Vec3<T>>& vertices,
+                                  std::size_t count) {
+  std::vector<Vec3<T>> points;
+  for (std::size_t index = 0; index < count; ++index) {
+    Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene/closest_point"), index);
+    const Vec3<double> on = point_in(random, pick(random, triangles));
+    const double offset = std::ldexp(1.0, -static_cast<int>(random.integer(0, 40)));
+    points.push_back(raykit::convert<T>(on));
+    points.push_back(raykit::convert<T>(on + offset * random_point<T>(random, 1)));
+    points.push_back(pick(random, vertices));
+    points.push_back(raykit::convert<T>(random_point<T>(random, 6)));
+    const double far = std::pow(10.0, random.uniform(3, 30));
+    points.push_back(raykit::convert<T>(far * random_point<T>(random, 1)));
+  }
+  points.push_back(raykit::convert<T>(Vec3<double>{1e35, -2e35, 3e34}));  // beyond 2^100 scene sizes
+  if constexpr (std::is_same_v<T, double>) points.push_back({1e300, 1e300, -1e300});
+  return points;
+}
+
+// Every field, bit for bit.
+template <class T>
+bool same_point(const std::optional<raykit::ClosestPoint<T>>& a, const std::optional<raykit::ClosestPoint<T>>& b) {
+  if (!a || !b) return a.has_value() == b.has_value();
+  return a->point == b->point && a->distance == b->distance && a->geometry == b->geometry && a->primitive == b->primitive &&
+         a->b0 == b->b0 && a->b1 == b->b1 && a->b2 == b->b2;
+}
+template <class T>
+std::string describe(const std::optional<raykit::ClosestPoint<T>>& c) {
+  if (!c) return "none";
+  return "distance " + hex(c->distance) + " geometry " + std::to_string(c->geometry) + " primitive " +
+         std::to_string(c->primitive) + " b " + hex(c->b0) + " " + hex(c->b1) + " " + hex(c->b2);
+}
+
+// The meshes of a layout (its other shapes left out), with ids 0, 1, ... in add order.
+template <class T>
+std::vector<TriangleMesh<T>> layout_meshes(Layout layout) {
+  std::vector<TriangleMesh<T>> meshes;
+  add_shapes<T>(layout, [&meshes](const auto& shape) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, TriangleMesh<T>>) meshes.push_back(shape);
+  });
+  return meshes;
+}
+
+// A loop over every triangle of every mesh with raykit::closest_point, the smallest by
+// (distance, geometry, triangle): what Scene::closest_point promises.
+template <class T>
+std::optional<raykit::ClosestPoint<T>> brute_force_closest(const std::vector<TriangleMesh<T>>& meshes, const Vec3<T>& p) {
+  std::optional<raykit::ClosestPoint<T>> best;
+  for (std::uint32_t geometry = 0; geometry < meshes.size(); ++geometry) {
+    const TriangleMesh<T>& mesh = meshes[geometry];
+    for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+      const auto& t = mesh.triangles[i];
+      const auto c = raykit::closest_point(p, raykit::Triangle<T>{mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]});
+      if (!c) continue;
+      if (best && !(std::tie(c->distance, geometry, i) < std::tie(best->distance, best->geometry, best->primitive))) continue;
+      best = raykit::ClosestPoint<T>{c->point, c->distance, geometry, i, c->b0, c->b1, c->b2};
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+// Meshes only: the scene's answer is the brute-force loop's, bit for bit, for the Embree user
+// geometry (exact) and Embree's own triangles (embree_native), single points and batches.
+TEMPLATE_TEST_CASE("scene: closest_point equals a loop over every triangle", "[unit]", float, double) {
+  using T = TestType;
+  for (const Layout layout : {Layout::compact, Layout::spread, Layout::sparse}) {
+    const std::vector<TriangleMesh<T>> meshes = layout_meshes<T>(layout);
+    std::vector<raykit::Triangle<T>> triangles;
+    std::vector<Vec3<T>> vertices;
+    for (const TriangleMesh<T>& mesh : meshes) {
+      for (const auto& t : mesh.triangles) triangles.push_back({mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]});
+      vertices.insert(vertices.end(), mesh.positions.begin(), mesh.positions.end());
+    }
+    const std::vector<Vec3<T>> points = query_points(triangles, vertices, 300);
+    std::vector<std::optional<raykit::ClosestPoint<T>>> expected;
+    for (const Vec3<T>& p : points) expected.push_back(brute_force_closest(meshes, p));
+    for (const Kernel kernel : {Kernel::exact, Kernel::embree_native}) {
+      INFO(layout_name(layout) << ", kernel " << kernel_name(kernel));
+      Scene<T> scene(kernel);
+      for (const TriangleMesh<T>& mesh : meshes) scene.add(mesh);
+      scene.commit();
+      std::size_t differing = 0, on_surface = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto answer = scene.closest_point(points[i]);
+        REQUIRE(expected[i].has_value());
+        on_surface += expected[i]->distance == 0;
+        if (!same_point(answer, expected[i])) {
+          if (differing++ < 8) UNSCOPED_INFO(hex(points[i]) << ": scene " << describe(answer) << ", loop " << describe(expected[i]));
+        }
+      }
+      CHECK(differing == 0);
+      CHECK(on_surface * 10 > points.size());  // the family of vertices and points on triangles reaches distance 0
+      const auto batch = scene.closest_point(raykit::PointBatch<T>{points.data(), points.size()});
+      REQUIRE(batch.size() == points.size());
+      std::size_t batch_differing = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) batch_differing += !same_point(batch[i], expected[i]);
+      CHECK(batch_differing == 0);
+    }
+  }
+}
+
+// Every kind: the answer is at most every primitive's distance computed here independently
+// (triangles by raykit::closest_point, spheres | |p - c| - r |, planes |n.p + d| / |n|, polygons
+// at least their plane's distance), its point lies on the primitive it names and at the distance
+// it gives from p.
+TEMPLATE_TEST_CASE("scene: closest_point over spheres, planes and polygons", "[unit]", float, double) {
+  using T = TestType;
+  using Wide = long double;
+  const Wide tolerance = std::is_same_v<T, float> ? 1e-5L : 1e-13L;
+  const TestScene<T> test(Kernel::exact, Layout::compact);
+  std::vector<std::pair<std::uint32_t, raykit::Plane<T>>> planes;  // with their ids (add order)
+  std::uint32_t next_id = 0;
+  add_shapes<T>(Layout::compact, [&](const auto& shape) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, raykit::Plane<T>>) planes.push_back({next_id, shape});
+    ++next_id;
+  });
+  const auto near = [&](Wide a, Wide b) { return std::abs(a - b) <= tolerance * std::max<Wide>(1, std::abs(b)); };
+  std::size_t checked = 0, on_named_sphere = 0, kinds_seen[4] = {0, 0, 0, 0};
+  for (const Vec3<T>& p : query_points(test.triangles, test.vertices, 200)) {
+    const auto answer = test.scene.closest_point(p);
+    REQUIRE(answer.has_value());
+    const Vec3<Wide> wp = raykit::convert<Wide>(p);
+    const Wide distance = answer->distance;
+    // the point is at that distance from p
+    const Vec3<Wide> gap = raykit::convert<Wide>(answer->point) - wp;
+    // (within T's rounding of the point: a foot far from the origin rounds by ulp(|p|))
+    const Wide magnitude = std::max<Wide>({distance, std::abs(wp.x), std::abs(wp.y), std::abs(wp.z)});
+    INFO("p " << hex(p) << ": " << describe(answer));
+    CHECK(std::abs(std::sqrt(raykit::dot(gap, gap)) - distance) <= tolerance * std::max<Wide>(1, magnitude));
+    // no primitive is nearer
+    for (const raykit::Triangle<T>& tri : test.triangles) CHECK(raykit::closest_point(p, tri)->distance >= answer->distance);
+    for (const raykit::Sphere<T>& sphere : test.spheres) {
+      const Vec3<Wide> offset = wp - raykit::convert<Wide>(sphere.center);
+      CHECK(distance <= std::abs(std::sqrt(raykit::dot(offset, offset)) - sphere.radius) * (1 + tolerance));
+    }
+    for (const auto& [id, plane] : planes) {
+      const Vec3<Wide> n = raykit::convert<Wide>(plane.normal);
+      CHECK(distance <= std::abs(raykit::dot(n, wp) + plane.d) / std::sqrt(raykit::dot(n, n)) * (1 + tolerance) + tolerance);
+    }
+    // the point lies on the kind it names
+    const raykit::PrimitiveKind kind = test.scene.kind(answer->geometry);
+    ++kinds_seen[static_cast<int>(kind)];
+    ++checked;
+    for (const auto& [id, plane] : planes) {
+      if (id != answer->geometry) continue;
+      const Vec3<Wide> n = raykit::convert<Wide>(plane.normal);
+      const Wide scale = std::max<Wide>({1, std::abs(plane.d), std::abs(wp.x), std::abs(wp.y), std::abs(wp.z)});
+      CHECK(std::abs(raykit::dot(n, raykit::convert<Wide>(answer->point)) + plane.d) <= tolerance * scale * 16);
+    }
+    if (kind == raykit::PrimitiveKind::sphere) {
+      for (const raykit::Sphere<T>& sphere : test.spheres) {
+        const Vec3<Wide> offset = raykit::convert<Wide>(answer->point) - raykit::convert<Wide>(sphere.center);
+        if (near(std::sqrt(raykit::dot(offset, offset)), sphere.radius)) ++on_named_sphere;
+      }
+    }
+  }
+  INFO(checked << " points; triangle, sphere, plane, polygon answers " << kinds_seen[0] << " " << kinds_seen[1] << " "
+               << kinds_seen[2] << " " << kinds_seen[3]);
+  for (const std::size_t seen : kinds_seen) CHECK(seen > 0);  // every kind is the answer somewhere
+  CHECK(on_named_sphere >= kinds_seen[1]);                  // a sphere answer's point is on a sphere
+}
+
+// Worked examples: a polygon's inside and outside (the L's concave corner), a sphere from its
+// inside and its centre, a plane; invalid points; an empty scene; a query before commit.
+TEMPLATE_TEST_CASE("scene: closest_point worked examples and bad input", "[unit][special]", float, double) {
+  using T = TestType;
+  Scene<T> scene(Kernel::exact);
+  CHECK_THROWS_AS(scene.closest_point(Vec3<T>{0, 0, 0}), std::logic_error);
+  scene.commit();
+  CHECK_FALSE(scene.closest_point(Vec3<T>{0, 0, 0}).has_value());  // nothing to be near
+  // the L in z = 0: (0,0)-(3,0)-(3,1)-(1,1)-(1,3)-(0,3)
+  const std::uint32_t l = scene.add(std::vector<Vec3<T>>{{0, 0, 0}, {3, 0, 0}, {3, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}});
+  const std::uint32_t ball = scene.add(raykit::Sphere<T>{{10, 0, 0}, 2});
+  const std::uint32_t floor = scene.add(raykit::Plane<T>{{0, 0, 2}, 40});  // z = -20
+  scene.commit();
+  const auto above_inside = scene.closest_point(Vec3<T>{0.5, 2, 3});
+  REQUIRE(above_inside.has_value());
+  CHECK(above_inside->geometry == l);
+  CHECK(above_inside->point == Vec3<T>{0.5, 2, 0});
+  CHECK(above_inside->distance == 3);
+  // above the notch at (2, 1.5): outside the L, nearest to the edge (3, 1)-(1, 1) at (2, 1)
+  const auto above_notch = scene.closest_point(Vec3<T>{2, T(1.5), 1});
+  REQUIRE(above_notch.has_value());
+  CHECK(above_notch->geometry == l);
+  CHECK(above_notch->point.x == Approx(2));
+  CHECK(above_notch->point.y == Approx(1));
+  CHECK(above_notch->point.z == Approx(0).margin(1e-6));
+  CHECK(above_notch->distance == Approx(std::sqrt(1.25)));
+  // inside the ball: its surface, 0.5 away
+  const auto in_ball = scene.closest_point(Vec3<T>{11.5, 0, 0});
+  REQUIRE(in_ball.has_value());
+  CHECK(in_ball->geometry == ball);
+  CHECK(in_ball->point == Vec3<T>{12, 0, 0});
+  CHECK(in_ball->distance == T(0.5));
+  const auto at_centre = scene.closest_point(Vec3<T>{10, 0, 0});
+  REQUIRE(at_centre.has_value());
+  CHECK(at_centre->geometry == ball);
+  CHECK(at_centre->distance == 2);
+  // below everything: the floor
+  const auto low = scene.closest_point(Vec3<T>{1, 2, -15});
+  REQUIRE(low.has_value());
+  CHECK(low->geometry == floor);
+  CHECK(low->point == Vec3<T>{1, 2, -20});
+  CHECK(low->distance == 5);
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  CHECK_FALSE(scene.closest_point(Vec3<T>{nan, 0, 0}).has_value());
+  CHECK_FALSE(scene.closest_point(Vec3<T>{0, inf, 0}).has_value());
+  const std::vector<Vec3<T>> bad{{nan, 0, 0}, {0.5, 2, 3}};
+  const auto batch = scene.closest_point(raykit::PointBatch<T>{bad.data(), bad.size()});
+  REQUIRE(batch.size() == 2);
+  CHECK_FALSE(batch[0].has_value());
+  CHECK(batch[1].has_value());
+  CHECK_THROWS_AS(scene.closest_point(raykit::PointBatch<T>{nullptr, 1}), std::invalid_argument);
 }

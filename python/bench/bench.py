@@ -1,16 +1,18 @@
 """raykit's Python queries against Open3D's RaycastingScene and trimesh on the same inputs, in
 one run: rays per second of raykit.Mesh.intersect (every kernel, float32 and float64 meshes),
-points per second of raykit.Mesh.contains, and the leak count of every ray engine. A benchmark,
-not a test: it never fails on timing. Prints Markdown tables.
+points per second of raykit.Mesh.contains and raykit.Mesh.closest_points (against Open3D's
+compute_closest_points and compute_distance), and the leak count of every ray engine. A
+benchmark, not a test: it never fails on timing. Prints Markdown tables.
 
     python3 python/bench/bench.py [--mesh PATH] [--side N] [--points N] [--repeats N]
-                                  [--leak-points N] [--leak-rays N] [--slow N]
+                                  [--leak-points N] [--leak-rays N] [--slow N] [--uniform N]
 
 The inputs (seeded):
 - camera rays: a pinhole camera 2.5 mesh diagonals away looking at the mesh's centre, one ray
   per pixel of a side x side image (the camera of tools/bench/scene's raykit-scene-bench);
 - near-surface points: uniform points of the surface (area-weighted triangles) pushed along
-  their triangle's normal by +-1e-3 of the box diagonal;
+  their triangle's normal by +-1e-3 of the box diagonal (contains, closest_points);
+- uniform points: --uniform points drawn uniformly in the mesh's bounding box (closest_points);
 - leak rays: from --leak-points points inside the closed mesh, rays aimed at mesh vertices and
   edge midpoints (half each, --leak-rays in all). Every such ray starts inside a closed surface,
   so it must hit it; a "leak" is a ray that misses the mesh entirely.
@@ -151,6 +153,12 @@ class Open3D:
     def occupancy(self, points):
         return self.scene.compute_occupancy(points).numpy()
 
+    def closest(self, points):
+        return self.scene.compute_closest_points(points)["points"].numpy()
+
+    def distance(self, points):
+        return self.scene.compute_distance(points).numpy()
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -163,6 +171,7 @@ def main():
     parser.add_argument("--leak-points", type=int, default=20)
     parser.add_argument("--leak-rays", type=int, default=120_000)
     parser.add_argument("--slow", type=int, default=100, help="rays and points for trimesh's numpy path")
+    parser.add_argument("--uniform", type=int, default=200_000, help="uniform points for closest_points")
     arguments = parser.parse_args()
 
     rng = np.random.default_rng(2026)
@@ -187,6 +196,11 @@ def main():
     # rows: (engine, inputs, build s, (wall s, CPU s), C++ batch (wall s, CPU s) or None,
     # hits or inside count)
     ray_rows, point_rows, leak_rows = [], [], []
+    # closest points: the near-surface points, and uniform points in the mesh's box
+    low, high = reference.vertices.min(axis=0), reference.vertices.max(axis=0)
+    closest_sets = {"near-surface points (+-1e-3 of the diagonal)": points,
+                    "uniform points in the box": rng.uniform(low, high, (arguments.uniform, 3))}
+    closest_rows = {title: [] for title in closest_sets}
     ray_count = len(origins)
     reference_rate = {}
     if open3d is None:
@@ -205,6 +219,15 @@ def main():
         point_rows.append((f"Open3D {open3d.version} compute_occupancy", len(points), None, seconds, None,
                            int(inside.sum())))
         reference_rate["contains"] = [len(points) / s for s in seconds]
+        for title, chosen in closest_sets.items():
+            query = open3d.points(chosen)
+            nearest, *seconds = median_seconds(lambda: open3d.closest(query), arguments.repeats)
+            closest_rows[title].append((f"Open3D {open3d.version} compute_closest_points", len(chosen), None, seconds,
+                                        None, len(nearest)))
+            reference_rate["closest " + title] = [len(chosen) / s for s in seconds]
+            distance, *seconds = median_seconds(lambda: open3d.distance(query), arguments.repeats)
+            closest_rows[title].append((f"Open3D {open3d.version} compute_distance", len(chosen), None, seconds, None,
+                                        int(np.isfinite(distance).sum())))
 
     for name, mesh in meshes.items():
         rows_origins = np.ascontiguousarray(origins, dtype=mesh.dtype)  # read in place, no copy
@@ -226,6 +249,15 @@ def main():
         (inside, *seconds), (_, *core) = interleaved(
             [lambda: mesh.contains(query), lambda: mesh._core.contains(query, out)], arguments.repeats)
         point_rows.append((f"raykit contains {name}", len(points), None, seconds, core, int(inside.sum())))
+        for title, chosen in closest_sets.items():
+            query = np.ascontiguousarray(chosen, dtype=mesh.dtype)
+            outputs = (np.empty((len(query), 3), mesh.dtype), np.empty(len(query), mesh.dtype),
+                       np.empty(len(query), np.int64), np.empty((len(query), 3), mesh.dtype))
+            (nearest, *seconds), (_, *core) = interleaved(
+                [lambda: mesh.closest_points(query), lambda: mesh._core.closest_points(query, *outputs)],
+                arguments.repeats)
+            closest_rows[title].append((f"raykit closest_points {name}", len(query), None, seconds, core,
+                                        int(np.isfinite(nearest.distance).sum())))
 
     # Leaks: the rays of the float32 mesh for Open3D (which is float32) and raykit float32, the
     # float64 mesh's own for raykit float64.
@@ -268,10 +300,12 @@ def main():
     print(f"\n{os.path.basename(arguments.mesh)}: {len(reference.faces)} triangles, {os.cpu_count()} cores, "
           f"median of {arguments.repeats}; load average at the end {load_average()}")
 
+    last_column = {"intersect": "hits", "contains": "inside", "closest": "answered"}
+
     def table(title, rows, unit, query):
         print(f"\n#### {title}\n")
         print(f"| engine | {unit} | build s | wall s | M{unit}/s | x Open3D | CPU s | M{unit}/CPU-s | x Open3D (CPU) "
-              f"| C++ batch wall s | Python share (wall) | Python share (CPU) | {'hits' if query == 'intersect' else 'inside'} |")
+              f"| C++ batch wall s | Python share (wall) | Python share (CPU) | {last_column[query.split()[0]]} |")
         print("|---|" + "---:|" * 12)
         for name, count, build, seconds, core, answered in rows:
             if seconds is None:
@@ -286,6 +320,8 @@ def main():
 
     table(f"intersect: {arguments.side} x {arguments.side} camera rays", ray_rows, "rays", "intersect")
     table("contains: near-surface points (+-1e-3 of the diagonal)", point_rows, "points", "contains")
+    for title, rows in closest_rows.items():
+        table(f"closest points: {title}", rows, "points", "closest " + title)
     print(f"\n#### leaks: rays from {arguments.leak_points} points inside the mesh aimed at vertices and "
           "edge midpoints that miss the mesh\n")
     print("| engine | rays | misses |")

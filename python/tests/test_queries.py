@@ -1,5 +1,5 @@
-"""intersect, occluded, all_hits, contains against a direct numpy reference, every kernel,
-float32 and float64; broadcasting, bounds, zero-copy views, threads."""
+"""intersect, occluded, all_hits, contains, closest_points against a direct numpy reference,
+every kernel, float32 and float64; broadcasting, bounds, zero-copy views, threads."""
 
 import threading
 import time
@@ -114,6 +114,60 @@ def test_all_hits_are_every_crossing_sorted_by_ray_then_t(sphere, dtype):
         np.testing.assert_allclose(hits.t[mine], t_all[ray, expected], rtol=1e-5)
     # From outside a closed surface every ray crosses it an even number of times.
     assert np.all(np.bincount(hits.ray, minlength=500) % 2 == 0)
+
+
+def reference_closest(vertices, faces, points):
+    """Every point against every triangle in float64, minimised over a barycentric grid of
+    each triangle (231 points): an upper bound of the distance to the mesh (k,), within the
+    grid's resolution of it, independent of raykit's routine."""
+    v = vertices.astype(np.float64)
+    a, b, c = v[faces[:, 0]], v[faces[:, 1]], v[faces[:, 2]]
+    steps = np.linspace(0, 1, 21)
+    u, w = np.meshgrid(steps, steps)
+    keep = u + w <= 1
+    u, w = u[keep], w[keep]
+    # (m, g, 3): grid points of every triangle
+    grid = a[:, None, :] + u[None, :, None] * (b - a)[:, None, :] + w[None, :, None] * (c - a)[:, None, :]
+    best = np.full(len(points), np.inf)
+    for start in range(0, len(points), 16):
+        chunk = points[start:start + 16].astype(np.float64)
+        gaps = np.linalg.norm(grid[None, :, :, :] - chunk[:, None, None, :], axis=-1)
+        best[start:start + 16] = gaps.min(axis=(1, 2))
+    return best
+
+
+def test_closest_points_match_the_numpy_reference(sphere, dtype):
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-2, 2, (300, 3)).astype(dtype)
+    points[:20] = sphere.vertices[:20]  # on the surface: distance 0
+    closest = sphere.closest_points(points)
+    assert closest.point.shape == (300, 3) and closest.point.dtype == dtype
+    assert closest.distance.dtype == dtype and closest.triangle.dtype == np.int64
+    assert (closest.distance[:20] == 0).all()
+    # the point is at the distance given, on the triangle named, with those barycentrics
+    np.testing.assert_allclose(np.linalg.norm(closest.point.astype(np.float64) - points, axis=1), closest.distance,
+                               rtol=1e-5, atol=1e-6)
+    corners = sphere.vertices[sphere.faces[closest.triangle]].astype(np.float64)  # (k, 3, 3)
+    np.testing.assert_allclose(np.einsum("ki,kij->kj", closest.barycentric.astype(np.float64), corners), closest.point,
+                               rtol=1e-5, atol=1e-6)
+    assert (closest.barycentric >= 0).all()
+    np.testing.assert_allclose(closest.barycentric.sum(axis=1), 1, rtol=1e-5)
+    # no triangle is nearer than the distance returned (the grid's points are on triangles) and
+    # the grid's best is within its resolution of it
+    grid_best = reference_closest(sphere.vertices, sphere.faces, points)
+    assert (closest.distance <= grid_best * (1 + 1e-5) + 1e-6).all()
+    assert (grid_best - closest.distance < 0.02).all()
+
+
+def test_closest_points_validation(dtype):
+    mesh = raykit.Mesh(*cube(dtype=dtype))
+    with pytest.raises(ValueError, match="points"):
+        mesh.closest_points(np.array([[np.nan, 0, 0]], dtype))
+    with pytest.raises(ValueError, match="shape"):
+        mesh.closest_points(np.zeros((2, 2), dtype))
+    assert mesh.closest_points(np.zeros((0, 3), dtype)).distance.shape == (0,)
+    one = mesh.closest_points(np.array([1.0, 2.0, 10.0]))
+    assert one.distance[0] == 6 and one.point[0].tolist() == [1, 2, 4]  # the cube is [0, 4]^3
 
 
 def test_contains_and_on_surface_match_the_sphere(dtype):

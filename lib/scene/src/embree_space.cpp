@@ -209,6 +209,28 @@ Vec3<float> EmbreeSpace::point(const Vec3<double>& world) const noexcept {
   return convert<float>(scaled(world - center_, exponent_));
 }
 
+EmbreePoint EmbreeSpace::point_query(const Vec3<double>& p) const noexcept {
+  EmbreePoint result;
+  result.exponent = exponent_;
+  const Vec3<double> local = scaled(p - center_, exponent_);
+  // Beyond 2^100 Embree units (2^100 scene sizes away) float's squares would overflow: every
+  // primitive is tested instead. Also catches an overflowed p - c.
+  if (!(largest_magnitude(local) <= 0x1p100)) return result;
+  result.traced = true;
+  result.point = convert<float>(local);
+  // p - c rounds by 2^-53 relative and the float by 2^-24, per coordinate (the scaling is exact
+  // or, for a subnormal result, off by less than 2^-1074 2^e, far below 2^-126); the Euclidean
+  // error is at most the sum over the coordinates.
+  result.error = (std::abs(local.x) + std::abs(local.y) + std::abs(local.z)) * 0x1p-23 + 0x1p-126;
+  return result;
+}
+
+float EmbreePoint::radius(double r) const noexcept {
+  const double embree_units = times_power_of_two(r, exponent);
+  if (!(embree_units < infinity)) return std::numeric_limits<float>::infinity();
+  return std::max(round_up_to_float((embree_units + error) * (1 + 0x1p-20)), 0x1p-60f);
+}
+
 EmbreeRay EmbreeSpace::ray(const Ray<double>& ray) const noexcept {
   EmbreeRay result;
   result.pad = pad_;

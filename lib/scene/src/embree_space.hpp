@@ -49,6 +49,22 @@ struct EmbreeRay {
   [[nodiscard]] double caller_parameter(float s) const noexcept;
 };
 
+// The float point of one point query (Scene::closest_point). Embree visits a primitive when
+// the float distance it computes from `point` to the primitive's box (and to every box holding
+// it) is at most the query's radius: clamp the point to the box, subtract, sum the squares
+// (pointQuerySphereDistAndMask in Embree 3.13.5), all in float.
+struct EmbreePoint {
+  bool traced = false;               // false: too far for float: every primitive is tested
+  Vec3<float> point{0, 0, 0};        // (p - c) 2^e, rounded
+  int exponent = 0;                  // e
+  double error = 0;                  // a bound on the distance from point to the exact (p - c) 2^e
+
+  // An Embree radius under which Embree visits every primitive that has a point within world
+  // distance r of the caller's p: (r 2^e + error) (1 + 2^-20), rounded up, at least 2^-60
+  // (docs/proofs/embree-traversal.md#point-queries). +inf for an infinite or overflowing r.
+  [[nodiscard]] float radius(double r) const noexcept;
+};
+
 class EmbreeSpace {
  public:
   EmbreeSpace() noexcept = default;
@@ -61,6 +77,8 @@ class EmbreeSpace {
   [[nodiscard]] Vec3<float> point(const Vec3<double>& world) const noexcept;
   // The float ray for a valid caller ray (converted exactly to double).
   [[nodiscard]] EmbreeRay ray(const Ray<double>& ray) const noexcept;
+  // The float point of a point query at a finite world point.
+  [[nodiscard]] EmbreePoint point_query(const Vec3<double>& p) const noexcept;
 
   [[nodiscard]] double pad() const noexcept { return pad_; }
   [[nodiscard]] int exponent() const noexcept { return exponent_; }  // e

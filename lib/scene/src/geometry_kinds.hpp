@@ -5,9 +5,10 @@
 //   world_box(kind, primitive)            the world box of one Embree primitive
 //   decide(kind, geometry, primitive, c)  that primitive's hits on the query's ray, offered to c
 //   normal_at(kind, hit, ray)             the geometric and shading normals of one of its hits
+//   nearest(kind, primitive, p)           that primitive's closest point to p (point queries)
 //
 // A Geometry holds one kind in a Shape (the kinds in PrimitiveKind's order) and dispatches the
-// four with std::visit (end of this file), so a kind that lacks one of them does not compile.
+// five with std::visit (end of this file), so a kind that lacks one of them does not compile.
 #pragma once
 
 #include <array>
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -29,6 +31,7 @@
 #include "raykit/scene.hpp"
 #include "raykit/sphere.hpp"
 #include "raykit/triangle.hpp"
+#include "raykit/triangle/closest_point.hpp"
 #include "raykit/triangle_mesh.hpp"
 #include "unit_vector.hpp"
 
@@ -222,7 +225,100 @@ template <class T>
   return {normal, normal};
 }
 
-// ---- Geometry: a kind with its id, and the four operations on whichever kind it holds ---------
+// ---- nearest: one primitive's closest point to a query point ----------------------------------
+
+// A closest point before its geometry id is known (primitive: the triangle's index in its mesh,
+// 0 for the other kinds).
+template <class T>
+struct Nearest {
+  Vec3<T> point;
+  T distance;
+  std::uint32_t primitive;
+  T b0, b1, b2;
+};
+
+// The nearer of two, by (distance, primitive).
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearer(const std::optional<Nearest<T>>& a, const std::optional<Nearest<T>>& b) noexcept {
+  if (!a) return b;
+  if (!b) return a;
+  return std::tie(b->distance, b->primitive) < std::tie(a->distance, a->primitive) ? b : a;
+}
+
+// A mesh triangle, by its index in the mesh: raykit::closest_point.
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest_triangle(const TriangleMesh<T>& mesh, std::uint32_t index,
+                                                         const Vec3<T>& p) noexcept {
+  const auto closest = closest_point(p, triangle_of(mesh, index));
+  if (!closest) return std::nullopt;
+  return Nearest<T>{closest->point, closest->distance, index, closest->b0, closest->b1, closest->b2};
+}
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest(const MeshGeometry<T>& mesh, std::uint32_t cluster, const Vec3<T>& p) noexcept {
+  const std::vector<std::uint32_t>& order = mesh.clusters.order;
+  const std::size_t begin = std::size_t{cluster} * triangles_per_cluster;
+  const std::size_t end = std::min(begin + triangles_per_cluster, order.size());
+  std::optional<Nearest<T>> best;
+  for (std::size_t slot = begin; slot < end; ++slot) best = nearer(best, nearest_triangle(mesh.mesh, order[slot], p));
+  return best;
+}
+// The sphere's surface: the centre plus r along p - c (along +x for p at the centre), computed in
+// long double; distance | |p - c| - r |.
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest(const SphereGeometry<T>& kind, std::uint32_t, const Vec3<T>& p) noexcept {
+  using Wide = long double;
+  const Vec3<Wide> center = convert<Wide>(kind.sphere.center), offset = convert<Wide>(p) - center;
+  const Wide radius = kind.sphere.radius, length = std::sqrt(dot(offset, offset));
+  const Vec3<Wide> direction = length > 0 ? offset / length : Vec3<Wide>{1, 0, 0};
+  return Nearest<T>{convert<T>(center + radius * direction), static_cast<T>(std::abs(length - radius)), 0, 1, 0, 0};
+}
+// The foot of the perpendicular: p - s n / |n| with s = (n·p + d) / |n| the signed distance, in
+// long double.
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest(const PlaneGeometry<T>& kind, std::uint32_t, const Vec3<T>& p) noexcept {
+  using Wide = long double;
+  const Vec3<Wide> normal = convert<Wide>(kind.plane.normal), point = convert<Wide>(p);
+  const Wide length = std::sqrt(dot(normal, normal));
+  const Wide signed_distance = (dot(normal, point) + static_cast<Wide>(kind.plane.d)) / length;
+  return Nearest<T>{convert<T>(point - (signed_distance / length) * normal), static_cast<T>(std::abs(signed_distance)), 0,
+                    1, 0, 0};
+}
+// A planar polygon: the foot of p on its plane (through vertex 0, along the unit Newell normal)
+// when the foot lies inside (even-odd rule, in the projection that drops the normal's dominant
+// axis), else the nearest point of its edges (each edge the degenerate triangle (v_i, v_j, v_j)).
+// A polygon whose Newell normal rounds to zero has only its edges.
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest(const PolygonGeometry<T>& polygon, std::uint32_t,
+                                                const Vec3<T>& p) noexcept {
+  using Wide = long double;
+  const std::vector<Vec3<T>>& vertices = polygon.vertices;
+  if (polygon.normal) {
+    const Vec3<Wide> normal = convert<Wide>(*polygon.normal), point = convert<Wide>(p);
+    const Wide offset = dot(normal, point - convert<Wide>(vertices[0]));
+    const Vec3<Wide> foot = point - offset * normal;
+    const int drop = std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z) ? 0
+                     : std::abs(normal.y) >= std::abs(normal.z)                                          ? 1
+                                                                                                         : 2;
+    const auto u = [drop](const Vec3<Wide>& v) { return drop == 0 ? v.y : v.x; };
+    const auto v = [drop](const Vec3<Wide>& w) { return drop == 2 ? w.y : w.z; };
+    bool inside = false;
+    for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++) {
+      const Vec3<Wide> a = convert<Wide>(vertices[i]), b = convert<Wide>(vertices[j]);
+      if ((v(a) > v(foot)) != (v(b) > v(foot)) && u(foot) < (u(b) - u(a)) * (v(foot) - v(a)) / (v(b) - v(a)) + u(a)) {
+        inside = !inside;
+      }
+    }
+    if (inside) return Nearest<T>{convert<T>(foot), static_cast<T>(std::abs(offset)), 0, 1, 0, 0};
+  }
+  std::optional<Nearest<T>> best;
+  for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++) {
+    const auto edge = closest_point(p, Triangle<T>{vertices[j], vertices[i], vertices[i]});
+    if (edge && (!best || edge->distance < best->distance)) best = Nearest<T>{edge->point, edge->distance, 0, 1, 0, 0};
+  }
+  return best;
+}
+
+// ---- Geometry: a kind with its id, and the five operations on whichever kind it holds ---------
 
 // id: add()'s return value, also its Embree geometry id.
 template <class T>
@@ -251,6 +347,13 @@ template <class T>
 template <class T>
 bool decide(const Geometry<T>& geometry, std::uint32_t primitive, QueryContext<T>& context) noexcept {
   return std::visit([&](const auto& kind) { return decide(kind, geometry.id, primitive, context); }, geometry.shape);
+}
+
+// The closest point of Embree primitive `primitive` of the geometry to p.
+template <class T>
+[[nodiscard]] std::optional<Nearest<T>> nearest(const Geometry<T>& geometry, std::uint32_t primitive,
+                                                const Vec3<T>& p) noexcept {
+  return std::visit([&](const auto& kind) { return nearest(kind, primitive, p); }, geometry.shape);
 }
 
 template <class T>

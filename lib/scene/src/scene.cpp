@@ -27,6 +27,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <variant>
 
@@ -118,6 +119,45 @@ void native_filter(const RTCFilterFunctionNArguments* args) {
   context.offer(Candidate<T>{positive_zero(t), geometry.id, RTCHitN_primID(args->hit, n, 0),
                              positive_zero(T(1) - u - v), u, v});
   if (context.mode == Mode::all) args->valid[0] = 0;
+}
+
+// ---- point queries (closest_point) ------------------------------------------------------------
+
+// The state of one closest_point query: the caller's point and the best (distance, geometry,
+// primitive) so far. Handed to rtcPointQuery as its user pointer.
+template <class T>
+struct PointQueryContext {
+  const Vec3<T>& p;
+  const std::vector<std::unique_ptr<Geometry<T>>>& geometries;
+  bool native_triangles;  // embree_native: a mesh's Embree primitives are its triangles
+  EmbreePoint embree;
+  std::optional<ClosestPoint<T>> best;
+
+  // Offers one Embree primitive of a geometry; true when the best changed.
+  bool offer(const Geometry<T>& geometry, std::uint32_t primitive) noexcept {
+    const std::optional<Nearest<T>> candidate =
+        native_triangles && geometry.kind() == PrimitiveKind::triangle
+            ? nearest_triangle(std::get<MeshGeometry<T>>(geometry.shape).mesh, primitive, p)
+            : nearest(geometry, primitive, p);
+    if (!candidate) return false;
+    if (best && !(std::tie(candidate->distance, geometry.id, candidate->primitive) <
+                  std::tie(best->distance, best->geometry, best->primitive))) {
+      return false;
+    }
+    best = ClosestPoint<T>{candidate->point, candidate->distance, geometry.id, candidate->primitive,
+                           candidate->b0,    candidate->b1,       candidate->b2};
+    return true;
+  }
+};
+
+// Embree's point-query callback, for every primitive whose box passes Embree's distance test:
+// offers it and shrinks the radius to cover the new best (ties included).
+template <class T>
+bool point_query_callback(RTCPointQueryFunctionArguments* args) {
+  auto& context = *static_cast<PointQueryContext<T>*>(args->userPtr);
+  if (!context.offer(*context.geometries[args->geomID], args->primID)) return false;
+  args->query->radius = context.embree.radius(static_cast<double>(context.best->distance));
+  return true;
 }
 
 // ---- validation --------------------------------------------------------------------------------
@@ -369,6 +409,35 @@ struct Scene<T>::Impl {
     for (const auto& hit : hits) result.push_back(scene_detail::make_hit(*geometries[hit.geometry], hit, ray, normals));
     return result;
   }
+
+  [[nodiscard]] std::optional<ClosestPoint<T>> closest_point(const Vec3<T>& p) const {
+    if (!is_finite(p)) return std::nullopt;
+    scene_detail::PointQueryContext<T> context{p, geometries, kernel == Kernel::embree_native, {}, std::nullopt};
+    for (const std::uint32_t id : planes) context.offer(*geometries[id], 0);
+    if (embree_scene.get() == nullptr) return context.best;
+    context.embree = space.point_query(convert<double>(p));
+    if (!context.embree.traced) {  // too far for float: every primitive, by the clusters
+      context.native_triangles = false;
+      for (const auto& geometry : geometries) {
+        const std::size_t count = scene_detail::primitive_count(*geometry);  // planes: none, offered above
+        for (std::size_t primitive = 0; primitive < count; ++primitive) {
+          context.offer(*geometry, static_cast<std::uint32_t>(primitive));
+        }
+      }
+      return context.best;
+    }
+    RTCPointQuery query{};
+    query.x = context.embree.point.x;
+    query.y = context.embree.point.y;
+    query.z = context.embree.point.z;
+    query.time = 0;
+    query.radius = context.best ? context.embree.radius(static_cast<double>(context.best->distance))
+                                : std::numeric_limits<float>::infinity();
+    RTCPointQueryContext embree_context;
+    rtcInitPointQueryContext(&embree_context);
+    rtcPointQuery(embree_scene.get(), &query, &embree_context, &scene_detail::point_query_callback<T>, &context);
+    return context.best;
+  }
 };
 
 // ---- Scene<T> ----------------------------------------------------------------------------------
@@ -381,17 +450,22 @@ Impl& require(const std::unique_ptr<Impl>& impl) {
   return *impl;
 }
 
-// One result per ray, computed on all cores; each ray's answer is its single-ray answer. The
-// floating-point environment is set once per range (each runs on one thread), not per ray.
-template <class T, class Result, class Query>
-std::vector<Result> for_each_ray(RayBatch<T> rays, const Query& query) {
-  std::vector<Result> results(rays.count);
-  if (rays.count != 0 && rays.rays == nullptr) throw std::invalid_argument("raykit::Scene: RayBatch with rays == nullptr");
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.count), [&](const tbb::blocked_range<std::size_t>& range) {
+// One result per item (ray or point), computed on all cores; each item's answer is its
+// single-item answer. The floating-point environment is set once per range (each runs on one
+// thread), not per item.
+template <class Result, class Item, class Query>
+std::vector<Result> for_each_item(const Item* items, std::size_t count, const char* batch, const Query& query) {
+  std::vector<Result> results(count);
+  if (count != 0 && items == nullptr) throw std::invalid_argument(std::string("raykit::Scene: ") + batch + " == nullptr");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
     const scene_detail::GradualUnderflow ieee_subnormals;
-    for (std::size_t i = range.begin(); i != range.end(); ++i) results[i] = query(rays.rays[i]);
+    for (std::size_t i = range.begin(); i != range.end(); ++i) results[i] = query(items[i]);
   });
   return results;
+}
+template <class T, class Result, class Query>
+std::vector<Result> for_each_ray(RayBatch<T> rays, const Query& query) {
+  return for_each_item<Result>(rays.rays, rays.count, "RayBatch with rays", query);
 }
 
 }  // namespace
@@ -516,6 +590,22 @@ std::vector<std::vector<SceneHit<T>>> Scene<T>::all_hits(RayBatch<T> rays, HitNo
   const Impl& impl = require(impl_);
   impl.require_committed();
   return for_each_ray<T, std::vector<SceneHit<T>>>(rays, [&](const Ray<T>& ray) { return impl.all_hits(ray, normals); });
+}
+
+template <class T>
+std::optional<ClosestPoint<T>> Scene<T>::closest_point(const Vec3<T>& p) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
+  return impl.closest_point(p);
+}
+
+template <class T>
+std::vector<std::optional<ClosestPoint<T>>> Scene<T>::closest_point(PointBatch<T> points) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return for_each_item<std::optional<ClosestPoint<T>>>(points.points, points.count, "PointBatch with points",
+                                                       [&](const Vec3<T>& p) { return impl.closest_point(p); });
 }
 
 template class Scene<float>;

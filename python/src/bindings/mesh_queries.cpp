@@ -92,6 +92,33 @@ class MeshQueries {
     return nb::make_tuple(to_numpy(std::move(ray_index)), to_numpy(std::move(t)), to_numpy(std::move(triangle)));
   }
 
+  // The nearest point of the mesh to each point: point (NaN rows when there is none: an empty
+  // mesh), distance (inf), triangle (-1), barycentrics (NaN). Points are checked finite by the
+  // Python layer.
+  void closest_points(const InRows<T>& points, OutRows<T> point, OutValues<T> distance, OutValues<std::int64_t> triangle,
+                      OutRows<T> barycentric) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    const std::size_t count = points.shape(0);
+    require_length(point, count, "point");
+    require_length(distance, count, "distance");
+    require_length(triangle, count, "triangle");
+    require_length(barycentric, count, "barycentric");
+    const Scene<T>& exact = scene(Kernel::exact);  // point queries have no kernel choice
+    parallel_for_each(count, [&](std::size_t i) {
+      const auto closest = exact.closest_point(rows[i]);
+      constexpr T nan = std::numeric_limits<T>::quiet_NaN();
+      const raykit::Vec3<T> at = closest ? closest->point : raykit::Vec3<T>{nan, nan, nan};
+      point(i, 0) = at.x;
+      point(i, 1) = at.y;
+      point(i, 2) = at.z;
+      distance(i) = closest ? closest->distance : std::numeric_limits<T>::infinity();
+      triangle(i) = closest ? static_cast<std::int64_t>(closest->primitive) : -1;
+      barycentric(i, 0) = closest ? closest->b0 : nan;
+      barycentric(i, 1) = closest ? closest->b1 : nan;
+      barycentric(i, 2) = closest ? closest->b2 : nan;
+    });
+  }
+
   // Points on the closed surface, decided exactly: the exact kernel's hit of the
   // zero-length ray [0, 0] at the point.
   void on_surface(const InRows<T>& points, OutValues<bool> out) const {
@@ -158,7 +185,9 @@ void bind_mesh_queries(nb::module_& module, const char* suffix) {
       .def("occluded", &Queries::occluded, nb::arg("rays"), nb::arg("kernel"), nb::arg("out").noconvert())
       .def("all_hits", &Queries::all_hits, nb::arg("rays"), nb::arg("kernel"))
       .def("on_surface", &Queries::on_surface, nb::arg("points").noconvert(), nb::arg("out").noconvert())
-      .def("contains", &Queries::contains, nb::arg("points").noconvert(), nb::arg("out").noconvert());
+      .def("contains", &Queries::contains, nb::arg("points").noconvert(), nb::arg("out").noconvert())
+      .def("closest_points", &Queries::closest_points, nb::arg("points").noconvert(), nb::arg("point").noconvert(),
+           nb::arg("distance").noconvert(), nb::arg("triangle").noconvert(), nb::arg("barycentric").noconvert());
 }
 
 template void bind_mesh_queries<float>(nb::module_&, const char*);

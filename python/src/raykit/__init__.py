@@ -35,7 +35,7 @@ import numpy as np
 
 from . import _raykit
 
-__all__ = ["Mesh", "load", "Hits", "AllHits", "KERNELS"]
+__all__ = ["Mesh", "load", "Hits", "AllHits", "Closest", "KERNELS"]
 
 #: The kernel names ``intersect``, ``occluded`` and ``all_hits`` accept.
 KERNELS = tuple(kernel.name for kernel in _raykit.Kernel)
@@ -66,6 +66,18 @@ class AllHits(NamedTuple):
     ray: np.ndarray
     t: np.ndarray
     triangle: np.ndarray
+
+
+class Closest(NamedTuple):
+    """The nearest point of the mesh to each query point: ``point`` (k, 3), ``distance`` (k,),
+    ``triangle`` (k,) int64 (equal distances: the smaller index), ``barycentric`` (k, 3), the
+    weights of the triangle's vertices at ``point``. For a mesh without triangles: NaN, inf,
+    -1 and NaN."""
+
+    point: np.ndarray
+    distance: np.ndarray
+    triangle: np.ndarray
+    barycentric: np.ndarray
 
 
 def _rows(array, dtype, name: str) -> np.ndarray:
@@ -245,6 +257,20 @@ class Mesh:
         out = np.empty(len(points), bool)
         self._core.on_surface(points, out)
         return out
+
+    def closest_points(self, points) -> Closest:
+        """The nearest point of the mesh's surface to each point (k, 3), in the mesh's dtype:
+        ``Closest(point, distance, triangle, barycentric)``, computed by raykit's point–triangle
+        routine over the triangles Embree's point query proposes (the answer of a loop over
+        every triangle; the distance's accuracy is the routine's, README "Point queries")."""
+        points = _rows(points, self.dtype, "points")
+        count = len(points)
+        point = np.empty((count, 3), self.dtype)
+        distance = np.empty(count, self.dtype)
+        triangle = np.empty(count, np.int64)
+        barycentric = np.empty((count, 3), self.dtype)
+        self._core.closest_points(points, point, distance, triangle, barycentric)
+        return Closest(point, distance, triangle, barycentric)
 
     def contains(self, points) -> np.ndarray:
         """(k,) bool: whether each point is inside the closed mesh, exactly. A point on the

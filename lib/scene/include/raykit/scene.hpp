@@ -133,6 +133,23 @@ struct RayBatch {
   std::size_t count;
 };
 
+// The scene's nearest point to a query point (DESIGN.md section 8).
+template <class T>
+struct ClosestPoint {
+  Vec3<T> point;            // on the primitive
+  T distance;               // from the query point to the primitive (accuracy: closest_point below)
+  std::uint32_t geometry;   // what add() returned
+  std::uint32_t primitive;  // the triangle's index in its mesh; 0 for the other kinds
+  T b0, b1, b2;             // a triangle's barycentrics of point; 1, 0, 0 otherwise
+};
+
+// A point batch without copying: count points starting at points.
+template <class T>
+struct PointBatch {
+  const Vec3<T>* points;
+  std::size_t count;
+};
+
 template <class T>
 class Scene {
  public:
@@ -172,6 +189,18 @@ class Scene {
   [[nodiscard]] std::vector<std::uint8_t> occluded(RayBatch<T> rays) const;  // 1 = occluded
   [[nodiscard]] std::vector<std::vector<SceneHit<T>>> all_hits(RayBatch<T> rays,
                                                                HitNormals normals = HitNormals::computed) const;
+
+  // The nearest point of any primitive to p: a triangle's (raykit::closest_point, whose
+  // distance accuracy applies), a sphere's surface, a plane's foot, a polygon's (its plane's
+  // foot when inside, else its nearest edge's). Equal distances: the smaller (geometry,
+  // primitive). std::nullopt for a p with a NaN or infinite coordinate and for a scene with no
+  // primitive. Whatever the kernel (point queries have no kernel choice); Embree's point-query
+  // traversal only proposes candidates (docs/proofs/embree-traversal.md#point-queries), so the
+  // answer is that of a loop over every primitive.
+  [[nodiscard]] std::optional<ClosestPoint<T>> closest_point(const Vec3<T>& p) const;
+  // The batch: the same answers, in point order, on all cores. std::invalid_argument for
+  // points == nullptr with count > 0.
+  [[nodiscard]] std::vector<std::optional<ClosestPoint<T>>> closest_point(PointBatch<T> points) const;
 
  private:
   struct Impl;
