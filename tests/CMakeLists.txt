@@ -82,8 +82,10 @@ target_link_libraries(polygon_spawn_test PRIVATE gmpxx gmp raykit::oracle)
 
 # The suites that compare raykit against the CGAL exact oracle (lib/oracle). The oracle's own
 # self-test re-derives answers with GMP rationals (gmpxx) rounded by MPFR; the [watertight]
-# suite checks with rationals that its rays are built exactly.
-foreach(name oracle_self_test oracle_test watertight_test plane_exact_test sphere_exact_test)
+# suite checks with rationals that its rays are built exactly. triangle_closest_point_test
+# compares the closest-point distances with the oracle's exact distance.
+foreach(name oracle_self_test oracle_test watertight_test plane_exact_test sphere_exact_test
+        triangle_closest_point_test)
   target_link_libraries(${name} PRIVATE raykit::oracle)
 endforeach()
 target_link_libraries(oracle_self_test PRIVATE gmpxx gmp mpfr)

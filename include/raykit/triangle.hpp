@@ -10,6 +10,8 @@
 //   spawn_ray(tri, hit, direction), spawn_ray_to(tri, hit, target)   triangle/spawn.hpp
 //   compare_hit_parameters, compare_exact_hits              exact hit order (triangle/order.hpp)
 //   interpolate(hit, v0, v1, v2)                            shading attributes at a hit
+//   closest_point(p, tri)                                   nearest point, distance, barycentrics
+//                                                           (Ericson 2005; triangle/closest_point.hpp)
 //
 // Include a method's header alone to get that method only: the fast ones
 // (moller_trumbore, watertight, projected) do not pull in the exact arithmetic.
@@ -19,6 +21,7 @@
 #include <optional>
 
 #include "raykit/barycentric.hpp"
+#include "raykit/triangle/closest_point.hpp"
 #include "raykit/triangle/exact.hpp"
 #include "raykit/triangle/exact_half_open.hpp"
 #include "raykit/triangle/moller_trumbore.hpp"

@@ -1,5 +1,6 @@
 // raykit — double-double arithmetic of the exact layer: the quotient of two double-doubles
-// rounded to float or double, the sum of like-signed values, and sqrt.
+// rounded to float or double, the sum of like-signed values, sqrt, and the square root of a
+// quotient rounded once (square_root_of_quotient_rounded: the closest-point distances).
 //
 // The exact methods compute a numerator and a denominator (t, barycentrics) as double-doubles
 // (sign.hpp: value_of) and divide once here:
@@ -128,6 +129,35 @@ template <class T>
 
 }  // namespace detail
 
+namespace detail {
+
+// x with hi + lo renormalised by two_sum (hi = fl(hi + lo)), the exponent kept: exact.
+[[nodiscard]] inline ScaledDoubleDouble renormalized(const ScaledDoubleDouble& x) noexcept {
+  return {two_sum(x.significand.hi, x.significand.lo), x.exponent};
+}
+
+// Whether divide_rounded's double-double path applies: both parts finite, both his nonzero.
+[[nodiscard]] inline bool divisible(const ScaledDoubleDouble& n, const ScaledDoubleDouble& d) noexcept {
+  return n.significand.hi != 0 && d.significand.hi != 0 && std::isfinite(n.significand.hi) &&
+         std::isfinite(d.significand.hi) && std::isfinite(n.significand.lo) &&
+         std::isfinite(d.significand.lo);
+}
+
+// n / d within relative 2^-100 for normalised, divisible parts, as a normalised scaled
+// double-double: divide_in_range directly when both his are in its range, else after
+// normalising both into [1/2, 1) (see divide_rounded).
+[[nodiscard]] inline ScaledDoubleDouble scaled_quotient(const ScaledDoubleDouble& n,
+                                                        const ScaledDoubleDouble& d) noexcept {
+  if (in_division_range(n.significand.hi) && in_division_range(d.significand.hi)) {
+    return {divide_in_range(n.significand, d.significand), n.exponent - d.exponent};
+  }
+  const ScaledDoubleDouble n_unit = normalized(n);
+  const ScaledDoubleDouble d_unit = normalized(d);
+  return {divide_in_range(n_unit.significand, d_unit.significand), n_unit.exponent - d_unit.exponent};
+}
+
+}  // namespace detail
+
 // numerator / denominator rounded to T (float or double), within 1 ulp of the correctly rounded
 // quotient, for values of any magnitude: the significands are divided by divide_in_range (when
 // in its range, else first normalised into [1/2, 1) by exact powers of two, the scaling of a lo
@@ -142,24 +172,24 @@ template <class T>
                                const ScaledDoubleDouble& denominator) noexcept {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
                 "divide_rounded: T must be float or double");
-  const ScaledDoubleDouble n{two_sum(numerator.significand.hi, numerator.significand.lo),
-                             numerator.exponent};
-  const ScaledDoubleDouble d{two_sum(denominator.significand.hi, denominator.significand.lo),
-                             denominator.exponent};
-  if (detail::in_division_range(n.significand.hi) && detail::in_division_range(d.significand.hi)) {
-    return detail::round_scaled<T>(detail::divide_in_range(n.significand, d.significand),
-                                   n.exponent - d.exponent);
-  }
-  if (n.significand.hi == 0 || d.significand.hi == 0 || !std::isfinite(n.significand.hi) ||
-      !std::isfinite(d.significand.hi) || !std::isfinite(n.significand.lo) ||
-      !std::isfinite(d.significand.lo)) {
-    return static_cast<T>(n.significand.hi / d.significand.hi);
-  }
-  const ScaledDoubleDouble n_unit = detail::normalized(n);
-  const ScaledDoubleDouble d_unit = detail::normalized(d);
-  return detail::round_scaled<T>(detail::divide_in_range(n_unit.significand, d_unit.significand),
-                                 n_unit.exponent - d_unit.exponent);
+  const ScaledDoubleDouble n = detail::renormalized(numerator), d = detail::renormalized(denominator);
+  if (!detail::divisible(n, d)) return static_cast<T>(n.significand.hi / d.significand.hi);
+  const ScaledDoubleDouble q = detail::scaled_quotient(n, d);
+  return detail::round_scaled<T>(q.significand, q.exponent);
 }
+
+// sqrt(numerator / denominator) rounded to T (float or double), for a numerator >= 0 and a
+// denominator > 0 of any magnitude: the quotient Q~ as in divide_rounded (relative error
+// < 2^-100), its square root by sqrt below (relative error about 2^-100 plus half Q~'s), rounded
+// once to T by detail::round_scaled. With the operands within relative e_N, e_D of exact
+// values N, D, the value rounded is within relative (e_N + e_D) / 2 + 2^-98 of sqrt(N / D)
+// (docs/proofs/closest-point.md#rounding): RN_T of it is RN_T(sqrt(N / D)) or a neighbour,
+// and is RN_T(sqrt(N / D)) itself unless that lies within the error of a midpoint of T.
+// Overflow gives +inf, underflow a subnormal or +0. A zero numerator gives +0; a zero or
+// non-finite part otherwise the plain sqrt(n.hi / d.hi).
+template <class T>
+[[nodiscard]] T square_root_of_quotient_rounded(const ScaledDoubleDouble& numerator,
+                                                const ScaledDoubleDouble& denominator) noexcept;
 
 // The same for plain double-doubles (exponent 0).
 template <class T>
@@ -199,6 +229,37 @@ template <class T>
   const DoubleDouble significand =
       odd ? DoubleDouble{2 * unit.significand.hi, 2 * unit.significand.lo} : unit.significand;
   return {sqrt(significand), (odd ? unit.exponent - 1 : unit.exponent) / 2};
+}
+
+template <class T>
+[[nodiscard]] T square_root_of_quotient_rounded(const ScaledDoubleDouble& numerator,
+                                                const ScaledDoubleDouble& denominator) noexcept {
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                "square_root_of_quotient_rounded: T must be float or double");
+  const ScaledDoubleDouble n = detail::renormalized(numerator), d = detail::renormalized(denominator);
+  if (n.significand.hi == 0) return T(0);
+  if (!detail::divisible(n, d)) return static_cast<T>(std::sqrt(n.significand.hi / d.significand.hi));
+  const bool plain = n.exponent == 0 && d.exponent == 0 && detail::in_division_range(n.significand.hi) &&
+                     detail::in_division_range(d.significand.hi);
+  if constexpr (std::is_same_v<T, float>) {
+    // Float: the quotient and root in double (relative error below 2^-52 more) are accurate
+    // enough for one rounding to float, while the quotient is a normal double.
+    if (plain) {
+      const double quotient = (n.significand.hi + n.significand.lo) / (d.significand.hi + d.significand.lo);
+      if (std::isnormal(quotient)) return static_cast<float>(std::sqrt(quotient));
+    }
+  } else {
+    // Double, the common case: no scaling needed while the quotient stays far from the limits.
+    if (plain) {
+      const DoubleDouble quotient = detail::divide_in_range(n.significand, d.significand);
+      if (detail::in_division_range(quotient.hi)) {
+        const DoubleDouble root = sqrt(quotient);
+        return detail::round_scaled<T>(root, 0);
+      }
+    }
+  }
+  const ScaledDoubleDouble root = sqrt(detail::scaled_quotient(n, d));
+  return detail::round_scaled<T>(root.significand, root.exponent);
 }
 
 // x + y + z for scaled double-doubles of one sign (or exactly zero), each within relative error

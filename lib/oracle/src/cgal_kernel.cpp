@@ -17,6 +17,11 @@ using FT = Kernel::FT;
 using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 
+// The kernel's exact field type as an mpq_t: gmpxx's mpq_class or CGAL::Gmpq, as CGAL was
+// configured (CGAL_USE_GMPXX here).
+[[maybe_unused]] void store(const mpq_class& exact, mpq_t result) { mpq_set(result, exact.get_mpq_t()); }
+[[maybe_unused]] void store(const CGAL::Gmpq& exact, mpq_t result) { mpq_set(result, exact.mpq()); }
+
 Point point(const Vec3<double>& p) { return Point(p.x, p.y, p.z); }
 Vector vector(const Vec3<double>& v) { return Vector(v.x, v.y, v.z); }
 
@@ -47,6 +52,12 @@ auto with_span(const RayD& ray, F&& f) {
 }
 
 }  // namespace
+
+void cgal_squared_distance_triangle(const Vec3<double>& p, const Vec3<double>& a,
+                                    const Vec3<double>& b, const Vec3<double>& c, mpq_t result) {
+  const FT squared = CGAL::squared_distance(point(p), Kernel::Triangle_3(point(a), point(b), point(c)));
+  store(CGAL::exact(squared), result);
+}
 
 bool cgal_do_intersect_triangle(const RayD& ray, const Vec3<double>& a, const Vec3<double>& b,
                                 const Vec3<double>& c) {

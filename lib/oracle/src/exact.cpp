@@ -707,6 +707,34 @@ std::string triangle_explanation(const Ray<T>& ray, const Triangle<T>& triangle)
   return out.str();
 }
 
+// The exact distance from p to the triangle (CGAL's squared distance), rounded to T.
+template <class T>
+T rounded_distance(const Vec3<T>& p, const Triangle<T>& triangle) {
+  const Vec3<double> pd = convert<double>(p), a = convert<double>(triangle.a),
+                     b = convert<double>(triangle.b), c = convert<double>(triangle.c);
+  if (!(detail::finite3(pd) && detail::finite3(a) && detail::finite3(b) && detail::finite3(c))) {
+    throw std::domain_error("raykit::oracle::distance: a non-finite input: p " + detail::hex(pd) +
+                            ", triangle " + detail::hex(a) + " " + detail::hex(b) + " " + detail::hex(c));
+  }
+  mpq_t squared_value;
+  mpq_init(squared_value);
+  detail::cgal_squared_distance_triangle(pd, a, b, c, squared_value);
+  const CGAL::Gmpq squared(squared_value);
+  // The estimate only starts the search: MPFR's sqrt of the rational rounded to 64 bits.
+  mpfr_t root;
+  mpfr_init2(root, 64);
+  mpfr_set_q(root, squared_value, MPFR_RNDN);
+  mpfr_sqrt(root, root, MPFR_RNDN);
+  const double estimate = mpfr_get_d(root, MPFR_RNDN);
+  mpfr_clear(root);
+  mpq_clear(squared_value);
+  // sign(sqrt(squared) - m): +1 for m < 0, else sign(squared - m^2).
+  return detail::round_to_nearest<T, CGAL::Gmpq>(estimate, [&](const CGAL::Gmpq& m) {
+    if (m < 0) return 1;
+    return mpq_sgn((squared - m * m).mpq());
+  });
+}
+
 }  // namespace
 
 const char* name(Relation relation) noexcept {
@@ -718,6 +746,13 @@ const char* name(Relation relation) noexcept {
     case Relation::coplanar: return "coplanar";
   }
   return "?";
+}
+
+double distance(const Vec3<double>& p, const Triangle<double>& triangle) {
+  return rounded_distance(p, triangle);
+}
+float distance(const Vec3<float>& p, const Triangle<float>& triangle) {
+  return rounded_distance(p, triangle);
 }
 
 TriangleAnswer<float> intersect(const Ray<float>& ray, const Triangle<float>& triangle) {

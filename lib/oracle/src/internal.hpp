@@ -3,6 +3,8 @@
 // Private to lib/oracle.
 #pragma once
 
+#include <gmp.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -185,6 +187,12 @@ namespace raykit::oracle::detail {
 // ---- CGAL's kernel (cgal_kernel.cpp) --------------------------------------------------------
 // Preconditions: a valid ray with a non-empty span; a non-degenerate triangle; a valid sphere;
 // a non-zero normal.
+
+// CGAL::squared_distance(Point_3 p, Triangle_3(a, b, c)), Epeck, its exact rational stored in
+// result (an initialised mpq_t). CGAL 5.5 answers degenerate triangles too (the distance to the
+// three segments, a zero-length segment being its point: Distance_3/Point_3_Triangle_3.h).
+void cgal_squared_distance_triangle(const Vec3<double>& p, const Vec3<double>& a,
+                                    const Vec3<double>& b, const Vec3<double>& c, mpq_t result);
 
 // do_intersect(Ray_3 / Segment_3 / Line_3 / Point_3 of the span, Triangle_3(a, b, c)), Epeck.
 bool cgal_do_intersect_triangle(const RayD& ray, const Vec3<double>& a, const Vec3<double>& b,

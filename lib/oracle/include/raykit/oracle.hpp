@@ -82,6 +82,14 @@ int compare_hit_parameters(const Ray<double>& ray, const Triangle<double>& first
 bool do_intersect(const Ray<float>& ray, const Triangle<float>& triangle);
 bool do_intersect(const Ray<double>& ray, const Triangle<double>& triangle);
 
+// The exact distance from p to the closed triangle: CGAL's squared_distance(Point_3, Triangle_3)
+// over Epeck (degenerate triangles included: CGAL measures them as their segments), its exact
+// rational's square root correctly rounded to T (nearest, ties to even; beyond T's range +inf)
+// by exact comparisons m^2 <=> d^2 started from an MPFR estimate. A non-finite input throws
+// std::domain_error.
+double distance(const Vec3<double>& p, const Triangle<double>& triangle);
+float distance(const Vec3<float>& p, const Triangle<float>& triangle);
+
 // ---- spheres --------------------------------------------------------------------------------
 
 template <class T>
