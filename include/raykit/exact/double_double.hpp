@@ -172,10 +172,23 @@ template <class T>
                                const ScaledDoubleDouble& denominator) noexcept {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
                 "divide_rounded: T must be float or double");
-  const ScaledDoubleDouble n = detail::renormalized(numerator), d = detail::renormalized(denominator);
-  if (!detail::divisible(n, d)) return static_cast<T>(n.significand.hi / d.significand.hi);
-  const ScaledDoubleDouble q = detail::scaled_quotient(n, d);
-  return detail::round_scaled<T>(q.significand, q.exponent);
+  const ScaledDoubleDouble n{two_sum(numerator.significand.hi, numerator.significand.lo),
+                             numerator.exponent};
+  const ScaledDoubleDouble d{two_sum(denominator.significand.hi, denominator.significand.lo),
+                             denominator.exponent};
+  if (detail::in_division_range(n.significand.hi) && detail::in_division_range(d.significand.hi)) {
+    return detail::round_scaled<T>(detail::divide_in_range(n.significand, d.significand),
+                                   n.exponent - d.exponent);
+  }
+  if (n.significand.hi == 0 || d.significand.hi == 0 || !std::isfinite(n.significand.hi) ||
+      !std::isfinite(d.significand.hi) || !std::isfinite(n.significand.lo) ||
+      !std::isfinite(d.significand.lo)) {
+    return static_cast<T>(n.significand.hi / d.significand.hi);
+  }
+  const ScaledDoubleDouble n_unit = detail::normalized(n);
+  const ScaledDoubleDouble d_unit = detail::normalized(d);
+  return detail::round_scaled<T>(detail::divide_in_range(n_unit.significand, d_unit.significand),
+                                 n_unit.exponent - d_unit.exponent);
 }
 
 // sqrt(numerator / denominator) rounded to T (float or double), for a numerator >= 0 and a
