@@ -5,7 +5,8 @@
 // primitive; with embree_native a mesh is Embree's own triangle geometry instead. Planes are
 // unbounded and are tested outside Embree in every query. Embree geometry ids are the ids add()
 // returns (rtcAttachGeometryByID), so planes leave gaps. Each kind is one type with its own
-// decide, normal_at, world_box and primitive_count (geometry_kinds.hpp), reached by std::visit.
+// decide, normal_at, nearest, world_box and primitive_count (geometry_kinds.hpp), reached by
+// std::visit.
 //
 // A query passes the caller's ray to the callbacks in a QueryContext (query_context.hpp). The
 // callbacks decide on that ray, never on Embree's float copy, and keep the answer in the
