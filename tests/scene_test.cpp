@@ -453,12 +453,14 @@ bool same_hits(const std::vector<SceneHit<T>>& a, const std::vector<SceneHit<T>>
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same_hit<T>);
 }
 
-// Every query's answers on a list of rays, asked one ray at a time or by the batch calls.
+// Every query's answers on a list of rays, asked one ray at a time or by the batch calls; the
+// point query at each ray's origin.
 template <class T>
 struct Answers {
   std::vector<std::optional<SceneHit<T>>> closest;
   std::vector<std::uint8_t> occluded;  // 1 = occluded
   std::vector<std::vector<SceneHit<T>>> all;
+  std::vector<std::optional<raykit::ClosestPoint<T>>> nearest;  // closest_point(origin)
 };
 template <class T>
 Answers<T> one_by_one(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
@@ -467,18 +469,30 @@ Answers<T> one_by_one(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
     answers.closest.push_back(scene.intersect(ray));
     answers.occluded.push_back(scene.occluded(ray) ? 1 : 0);
     answers.all.push_back(scene.all_hits(ray));
+    answers.nearest.push_back(scene.closest_point(ray.origin));
   }
   return answers;
 }
 template <class T>
 Answers<T> in_batch(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
   const raykit::RayBatch<T> batch{rays.data(), rays.size()};
-  return {scene.intersect(batch), scene.occluded(batch), scene.all_hits(batch)};
+  std::vector<Vec3<T>> origins;
+  for (const Ray<T>& ray : rays) origins.push_back(ray.origin);
+  return {scene.intersect(batch), scene.occluded(batch), scene.all_hits(batch),
+          scene.closest_point(raykit::PointBatch<T>{origins.data(), origins.size()})};
+}
+// Two closest points: every field, bit for bit.
+template <class T>
+bool same_point(const std::optional<raykit::ClosestPoint<T>>& a, const std::optional<raykit::ClosestPoint<T>>& b) {
+  if (!a || !b) return a.has_value() == b.has_value();
+  return a->point == b->point && a->distance == b->distance && a->geometry == b->geometry && a->primitive == b->primitive &&
+         a->b0 == b->b0 && a->b1 == b->b1 && a->b2 == b->b2;
 }
 // The number of answers (of every query) that differ, bit for bit, normals included.
 template <class T>
 std::size_t differences(const Answers<T>& a, const Answers<T>& b) {
-  if (a.closest.size() != b.closest.size() || a.occluded.size() != b.occluded.size() || a.all.size() != b.all.size()) {
+  if (a.closest.size() != b.closest.size() || a.occluded.size() != b.occluded.size() || a.all.size() != b.all.size() ||
+      a.nearest.size() != b.nearest.size()) {
     return std::max({a.closest.size(), b.closest.size(), std::size_t{1}});
   }
   std::size_t count = 0;
@@ -486,6 +500,7 @@ std::size_t differences(const Answers<T>& a, const Answers<T>& b) {
     count += a.closest[i].has_value() != b.closest[i].has_value() || (a.closest[i] && !same_hit(*a.closest[i], *b.closest[i]));
     count += a.occluded[i] != b.occluded[i];
     count += !same_hits(a.all[i], b.all[i]);
+    count += !same_point(a.nearest[i], b.nearest[i]);
   }
   return count;
 }
@@ -807,8 +822,8 @@ void for_every_kernel(Body body) {
 }  // namespace
 
 // raykit/scene.hpp: after commit() the queries may run concurrently. Four threads query one
-// scene at once, single rays and batches (TBB), every kernel; each thread's answers equal the
-// single-threaded ones, bit for bit.
+// scene at once, single rays and batches (TBB), and closest_point at the rays' origins, every
+// kernel; each thread's answers equal the single-threaded ones, bit for bit.
 TEMPLATE_TEST_CASE("scene: concurrent queries on one scene give the single-threaded answers", "[threads]", float, double) {
   using T = TestType;
   for_every_kernel<T>([](Kernel, const TestScene<T>& test, const std::vector<Ray<T>>& rays, const Answers<T>& expected) {
@@ -1307,13 +1322,6 @@ std::vector<Vec3<T>> query_points(const std::vector<raykit::Triangle<T>>& triang
   return points;
 }
 
-// Every field, bit for bit.
-template <class T>
-bool same_point(const std::optional<raykit::ClosestPoint<T>>& a, const std::optional<raykit::ClosestPoint<T>>& b) {
-  if (!a || !b) return a.has_value() == b.has_value();
-  return a->point == b->point && a->distance == b->distance && a->geometry == b->geometry && a->primitive == b->primitive &&
-         a->b0 == b->b0 && a->b1 == b->b1 && a->b2 == b->b2;
-}
 template <class T>
 std::string describe(const std::optional<raykit::ClosestPoint<T>>& c) {
   if (!c) return "none";
