@@ -4,7 +4,8 @@
 // its hits are exact hits, and it hits every interior crossing strictly inside the range), t
 // within 2 ulp of the oracle's correctly rounded t wherever the hit is not coplanar; a triangle or
 // plane exact hit whose exact t exceeds T's range at t = +-max (DESIGN.md section 3). Inputs the
-// oracle rejects (it throws std::exception) are skipped.
+// oracle rejects (it throws std::exception) are skipped. The triangle cases also check
+// closest_point at the ray's origin against the oracle's exact distance (within 1 ulp).
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -58,6 +59,18 @@ void check(const families::TriangleCase<T>& c, const std::string& inputs) {
   require(!must_hit || half_open, "exact_half_open hits every interior crossing inside the range", where);
   require(!half_open || (o.hit && !o.coplanar), "exact_half_open hits only where exact hits off the plane", where);
   if (half_open) require_close("exact_half_open t within 2 ulp", half_open->t, o.t, where);
+  // The closest point of the triangle to the ray's origin (raykit/triangle/closest_point.hpp):
+  // its distance within 1 ulp of the oracle's correctly rounded one, barycentrics >= 0.
+  const auto closest = raykit::closest_point(c.ray.origin, c.tri);
+  const bool finite = raykit::is_finite(c.ray.origin) && raykit::is_finite(c.tri.a) && raykit::is_finite(c.tri.b) &&
+                      raykit::is_finite(c.tri.c);
+  require(closest.has_value() == finite, "closest_point answers exactly the finite points and triangles", where);
+  if (!finite) return;
+  const T distance = oracle::distance(c.ray.origin, c.tri);
+  const double error = raykit_test::ulp_error(closest->distance, distance);
+  require(error <= 1, "closest_point distance within 1 ulp",
+          where + "\n  distance " + hex(closest->distance) + ", oracle " + hex(distance) + " (" + std::to_string(error) + " ulp)");
+  require(closest->b0 >= 0 && closest->b1 >= 0 && closest->b2 >= 0, "closest_point barycentrics >= 0", where);
 }
 
 template <class T>
