@@ -87,11 +87,6 @@ Tally closest_hits(RTCScene scene, const raykit::Ray<float>* rays, std::size_t c
   });
 }
 
-void check_device(RTCDevice device, const char* call) {
-  const RTCError error = rtcGetDeviceError(device);
-  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string(call) + " failed: Embree error " + std::to_string(error));
-}
-
 // The callbacks of EmbreeUser (rtcIntersect1 / rtcOccluded1 only: N = 1).
 void user_bounds(const RTCBoundsFunctionArguments* args) {
   *args->bounds_o = static_cast<const EmbreeUser*>(args->geometryUserPtr)->bounds(args->primID);
@@ -120,20 +115,44 @@ void user_occluded(const RTCOccludedFunctionNArguments* args) {
 
 }  // namespace
 
-EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
+EmbreeScene::EmbreeScene() {
   device_ = rtcNewDevice(nullptr);
   if (device_ == nullptr) throw std::runtime_error("rtcNewDevice failed");
-  const auto start = Clock::now();
   scene_ = rtcNewScene(device_);
-  check("rtcNewScene");
-  if (robust) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  check("rtcNewGeometry");
+  if (scene_ == nullptr) {
+    rtcReleaseDevice(device_);
+    throw std::runtime_error("rtcNewScene failed");
+  }
+}
+
+EmbreeScene::~EmbreeScene() {
+  rtcReleaseScene(scene_);
+  rtcReleaseDevice(device_);
+}
+
+void EmbreeScene::check(const char* call) const {
+  const RTCError error = rtcGetDeviceError(device_);
+  if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string(call) + " failed: Embree error " + std::to_string(error));
+}
+
+void EmbreeScene::commit(RTCGeometry geometry) const {
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene_);
+  check("rtcCommitScene");
+}
+
+EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
+  const auto start = Clock::now();
+  if (robust) rtcSetSceneFlags(embree_.scene(), RTC_SCENE_FLAG_ROBUST);
+  RTCGeometry geometry = rtcNewGeometry(embree_.device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  embree_.check("rtcNewGeometry");
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                 3 * sizeof(float), mesh.positions.size()));
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                  3 * sizeof(unsigned), mesh.triangles.size()));
-  check("rtcSetNewGeometryBuffer");
+  embree_.check("rtcSetNewGeometryBuffer");
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const raykit::Vec3<float> p = raykit::convert<float>(mesh.positions[i]);
     vertices[3 * i] = p.x;
@@ -143,30 +162,19 @@ EmbreeDirect::EmbreeDirect(const ObjMesh& mesh, bool robust) {
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     std::copy(mesh.triangles[i].begin(), mesh.triangles[i].end(), indices + 3 * i);
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene_, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene_);
-  check("rtcCommitScene");
+  embree_.commit(geometry);
   build_seconds_ = seconds_since(start);
 }
 
-EmbreeDirect::~EmbreeDirect() {
-  if (scene_ != nullptr) rtcReleaseScene(scene_);
-  rtcReleaseDevice(device_);
-}
-
-void EmbreeDirect::check(const char* call) const { check_device(device_, call); }
-
 Tally EmbreeDirect::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
-  return closest_hits(scene_, rays, count);
+  return closest_hits(embree_.scene(), rays, count);
 }
 
 Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count) const {
   return for_each_packet<RTCRayHit16>(rays, count, [&](RTCIntersectContext& context, RTCRayHit16& query, int* valid,
                                                        std::size_t lanes) {
     std::fill(std::begin(query.hit.geomID), std::end(query.hit.geomID), RTC_INVALID_GEOMETRY_ID);
-    rtcIntersect16(valid, scene_, &context, &query);
+    rtcIntersect16(valid, embree_.scene(), &context, &query);
     Tally tally;
     for (std::size_t lane = 0; lane < lanes; ++lane) {
       if (query.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) tally = tally + Tally{1, query.ray.tfar[lane]};
@@ -175,12 +183,12 @@ Tally EmbreeDirect::closest16(const raykit::Ray<float>* rays, std::size_t count)
   });
 }
 
-Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(scene_, rays, count); }
+Tally EmbreeDirect::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(embree_.scene(), rays, count); }
 
 Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) const {
   return for_each_packet<RTCRay16>(rays, count, [&](RTCIntersectContext& context, RTCRay16& packet, int* valid,
                                                     std::size_t lanes) {
-    rtcOccluded16(valid, scene_, &context, &packet);
+    rtcOccluded16(valid, embree_.scene(), &context, &packet);
     Tally tally;
     for (std::size_t lane = 0; lane < lanes; ++lane) tally.hits += packet.tfar[lane] < 0;
     return tally;
@@ -188,8 +196,6 @@ Tally EmbreeDirect::any16(const raykit::Ray<float>* rays, std::size_t count) con
 }
 
 EmbreeUser::EmbreeUser(const ObjMesh& mesh, Method method) : method_(method) {
-  device_ = rtcNewDevice(nullptr);
-  if (device_ == nullptr) throw std::runtime_error("rtcNewDevice failed");
   const auto start = Clock::now();
   for (const auto& corners : mesh.triangles) {
     const raykit::Triangle<float> triangle{raykit::convert<float>(mesh.positions[corners[0]]),
@@ -202,26 +208,15 @@ EmbreeUser::EmbreeUser(const ObjMesh& mesh, Method method) : method_(method) {
     bounds_.push_back(RTCBounds{lowest(&V::x), lowest(&V::y), lowest(&V::z), 0, highest(&V::x), highest(&V::y),
                                 highest(&V::z), 0});
   }
-  scene_ = rtcNewScene(device_);
-  check_device(device_, "rtcNewScene");
-  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-  check_device(device_, "rtcNewGeometry");
+  RTCGeometry geometry = rtcNewGeometry(embree_.device(), RTC_GEOMETRY_TYPE_USER);
+  embree_.check("rtcNewGeometry");
   rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(triangles_.size()));
   rtcSetGeometryUserData(geometry, this);
   rtcSetGeometryBoundsFunction(geometry, &user_bounds, nullptr);
   rtcSetGeometryIntersectFunction(geometry, &user_intersect);
   rtcSetGeometryOccludedFunction(geometry, &user_occluded);
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene_, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene_);
-  check_device(device_, "rtcCommitScene");
+  embree_.commit(geometry);
   build_seconds_ = seconds_since(start);
-}
-
-EmbreeUser::~EmbreeUser() {
-  if (scene_ != nullptr) rtcReleaseScene(scene_);
-  rtcReleaseDevice(device_);
 }
 
 std::optional<raykit::TriangleHit<float>> EmbreeUser::hit(const raykit::Ray<float>& ray, unsigned index) const {
@@ -231,8 +226,8 @@ std::optional<raykit::TriangleHit<float>> EmbreeUser::hit(const raykit::Ray<floa
 }
 
 Tally EmbreeUser::closest1(const raykit::Ray<float>* rays, std::size_t count) const {
-  return closest_hits(scene_, rays, count);
+  return closest_hits(embree_.scene(), rays, count);
 }
-Tally EmbreeUser::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(scene_, rays, count); }
+Tally EmbreeUser::any1(const raykit::Ray<float>* rays, std::size_t count) const { return any_hits(embree_.scene(), rays, count); }
 
 }  // namespace raykit_bench

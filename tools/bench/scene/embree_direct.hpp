@@ -21,13 +21,33 @@
 
 namespace raykit_bench {
 
+// What both anchors own: an Embree device and its scene of one geometry, released together
+// (also when a constructor throws). Neither copyable nor movable: the user geometry's callbacks
+// hold a pointer to their owner.
+class EmbreeScene {
+ public:
+  EmbreeScene();  // a device and an empty scene; std::runtime_error when Embree fails
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  [[nodiscard]] RTCDevice device() const { return device_; }
+  [[nodiscard]] RTCScene scene() const { return scene_; }
+  // std::runtime_error naming `call` when Embree reports an error.
+  void check(const char* call) const;
+  // Commits the geometry, attaches it to the scene (which keeps it), releases this reference
+  // and commits the scene.
+  void commit(RTCGeometry geometry) const;
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
 class EmbreeDirect {
  public:
   // robust: RTC_SCENE_FLAG_ROBUST, as raykit::Scene sets it (embree_native included).
   EmbreeDirect(const ObjMesh& mesh, bool robust);
-  ~EmbreeDirect();
-  EmbreeDirect(const EmbreeDirect&) = delete;
-  EmbreeDirect& operator=(const EmbreeDirect&) = delete;
 
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
 
@@ -38,10 +58,7 @@ class EmbreeDirect {
   Tally any16(const raykit::Ray<float>* rays, std::size_t count) const;
 
  private:
-  void check(const char* call) const;
-
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
+  EmbreeScene embree_;
   double build_seconds_ = 0;
 };
 
@@ -49,9 +66,6 @@ class EmbreeUser {
  public:
   enum class Method { moller_trumbore, exact };
   EmbreeUser(const ObjMesh& mesh, Method method);
-  ~EmbreeUser();
-  EmbreeUser(const EmbreeUser&) = delete;
-  EmbreeUser& operator=(const EmbreeUser&) = delete;
 
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
   Tally closest1(const raykit::Ray<float>* rays, std::size_t count) const;
@@ -65,8 +79,7 @@ class EmbreeUser {
   std::vector<raykit::Triangle<float>> triangles_;
   std::vector<RTCBounds> bounds_;
   Method method_;
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
+  EmbreeScene embree_;
   double build_seconds_ = 0;
 };
 
