@@ -83,9 +83,10 @@ target_link_libraries(polygon_spawn_test PRIVATE gmpxx gmp raykit::oracle)
 # The suites that compare raykit against the CGAL exact oracle (lib/oracle). The oracle's own
 # self-test re-derives answers with GMP rationals (gmpxx) rounded by MPFR; the [watertight]
 # suite checks with rationals that its rays are built exactly. triangle_closest_point_test
-# compares the closest-point distances with the oracle's exact distance.
+# compares the closest-point distances with the oracle's exact distance, triangle_solid_angle_test
+# the solid angles with the oracle's (MPFR from exact differences).
 foreach(name oracle_self_test oracle_test watertight_test plane_exact_test sphere_exact_test
-        triangle_closest_point_test)
+        triangle_closest_point_test triangle_solid_angle_test)
   target_link_libraries(${name} PRIVATE raykit::oracle)
 endforeach()
 target_link_libraries(oracle_self_test PRIVATE gmpxx gmp mpfr)
@@ -141,6 +142,9 @@ if(TARGET raykit::scene)
   # The traversal's float ray against an emulation of Embree's box test (lib/scene/src).
   target_link_libraries(scene_embree_space_test PRIVATE raykit::scene embree)
   target_include_directories(scene_embree_space_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
+  # The winding tree's sums (lib/scene/src) against the oracle's solid angles, triangle by triangle.
+  target_link_libraries(scene_winding_tree_test PRIVATE raykit::scene raykit::oracle)
+  target_include_directories(scene_winding_tree_test PRIVATE ${PROJECT_SOURCE_DIR}/lib/scene/src)
   # [mesh]: the scene on real meshes (load_mesh), arbitrated by the CGAL oracle; its data comes
   # from the fixtures of the [watertight] and [mesh] suites above.
   target_link_libraries(scene_mesh_test PRIVATE raykit::scene raykit::mesh raykit::oracle)

@@ -461,6 +461,9 @@ struct Answers {
   std::vector<std::uint8_t> occluded;  // 1 = occluded
   std::vector<std::vector<SceneHit<T>>> all;
   std::vector<std::optional<raykit::ClosestPoint<T>>> nearest;  // closest_point(origin)
+  std::vector<T> winding;                                        // winding_number(origin)
+  std::vector<std::uint8_t> inside;                              // contains(origin, winding)
+  std::vector<T> signed_distance;                                // signed_distance(origin, winding)
 };
 template <class T>
 Answers<T> one_by_one(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
@@ -470,6 +473,9 @@ Answers<T> one_by_one(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
     answers.occluded.push_back(scene.occluded(ray) ? 1 : 0);
     answers.all.push_back(scene.all_hits(ray));
     answers.nearest.push_back(scene.closest_point(ray.origin));
+    answers.winding.push_back(scene.winding_number(ray.origin));
+    answers.inside.push_back(scene.contains(ray.origin, raykit::Containment::winding) ? 1 : 0);
+    answers.signed_distance.push_back(scene.signed_distance(ray.origin, raykit::Containment::winding));
   }
   return answers;
 }
@@ -478,8 +484,14 @@ Answers<T> in_batch(const Scene<T>& scene, const std::vector<Ray<T>>& rays) {
   const raykit::RayBatch<T> batch{rays.data(), rays.size()};
   std::vector<Vec3<T>> origins;
   for (const Ray<T>& ray : rays) origins.push_back(ray.origin);
-  return {scene.intersect(batch), scene.occluded(batch), scene.all_hits(batch),
-          scene.closest_point(raykit::PointBatch<T>{origins.data(), origins.size()})};
+  const raykit::PointBatch<T> points{origins.data(), origins.size()};
+  return {scene.intersect(batch),
+          scene.occluded(batch),
+          scene.all_hits(batch),
+          scene.closest_point(points),
+          scene.winding_number(points),
+          scene.contains(points, raykit::Containment::winding),
+          scene.signed_distance(points, raykit::Containment::winding)};
 }
 // Two closest points: every field, bit for bit.
 template <class T>
@@ -492,7 +504,8 @@ bool same_point(const std::optional<raykit::ClosestPoint<T>>& a, const std::opti
 template <class T>
 std::size_t differences(const Answers<T>& a, const Answers<T>& b) {
   if (a.closest.size() != b.closest.size() || a.occluded.size() != b.occluded.size() || a.all.size() != b.all.size() ||
-      a.nearest.size() != b.nearest.size()) {
+      a.nearest.size() != b.nearest.size() || a.winding.size() != b.winding.size() ||
+      a.inside.size() != b.inside.size() || a.signed_distance.size() != b.signed_distance.size()) {
     return std::max({a.closest.size(), b.closest.size(), std::size_t{1}});
   }
   std::size_t count = 0;
@@ -501,6 +514,10 @@ std::size_t differences(const Answers<T>& a, const Answers<T>& b) {
     count += a.occluded[i] != b.occluded[i];
     count += !same_hits(a.all[i], b.all[i]);
     count += !same_point(a.nearest[i], b.nearest[i]);
+    // equal (or both NaN: the answer for a non-finite origin)
+    const auto same_number = [](T x, T y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+    count += !same_number(a.winding[i], b.winding[i]) + (a.inside[i] != b.inside[i]) +
+             !same_number(a.signed_distance[i], b.signed_distance[i]);
   }
   return count;
 }
@@ -1511,4 +1528,183 @@ TEMPLATE_TEST_CASE("scene: closest_point worked examples and bad input", "[unit]
   CHECK_FALSE(batch[0].has_value());
   CHECK(batch[1].has_value());
   CHECK_THROWS_AS(scene.closest_point(raykit::PointBatch<T>{nullptr, 1}), std::invalid_argument);
+}
+
+// ---- winding numbers, contains, signed_distance (DESIGN.md section 8) ---------------------
+
+namespace {
+
+template <class T>
+TriangleMesh<T> reversed(TriangleMesh<T> mesh) {
+  for (auto& corners : mesh.triangles) std::swap(corners[1], corners[2]);
+  return mesh;
+}
+
+// Points of a 9 x 9 x 9 grid over [-1.3, 1.3]^3 plus a small shift (so that few lie on a plane
+// of the mesh), and points just inside and outside each of the first vertices.
+template <class T>
+std::vector<Vec3<T>> containment_points(const TriangleMesh<T>& mesh) {
+  std::vector<Vec3<T>> points;
+  for (int i = 0; i < 9; ++i) {
+    for (int j = 0; j < 9; ++j) {
+      for (int k = 0; k < 9; ++k) {
+        points.push_back(raykit::convert<T>(Vec3<double>{-1.3 + 0.325 * i + 0.0123, -1.3 + 0.325 * j + 0.0071,
+                                                         -1.3 + 0.325 * k + 0.0037}));
+      }
+    }
+  }
+  for (std::size_t v = 0; v < std::min<std::size_t>(mesh.positions.size(), 60); ++v) {
+    const Vec3<double> vertex = raykit::convert<double>(mesh.positions[v]);
+    points.push_back(raykit::convert<T>(vertex * 0.999));
+    points.push_back(raykit::convert<T>(vertex * 1.001));
+  }
+  return points;
+}
+
+}  // namespace
+
+// A closed icosphere: winding agrees with parity at every point off the surface, w is 1 inside
+// and 0 outside within its bound (-1 for the mesh wound inward, which winding still counts as
+// inside); an open one makes parity an error that names winding.
+TEMPLATE_TEST_CASE("scene: winding numbers of closed, inward and open meshes", "[unit]", float, double) {
+  using T = TestType;
+  const TriangleMesh<T> ball = ball_mesh<T>({0, 0, 0}, 1, 3);
+  const std::vector<Vec3<T>> points = containment_points(ball);
+  for (const bool inward : {false, true}) {
+    INFO((inward ? "inward" : "outward"));
+    Scene<T> scene(Kernel::exact);
+    scene.add(inward ? reversed(ball) : ball);
+    scene.commit();
+    CHECK(scene.odd_edge_count() == 0);
+    std::size_t inside = 0, off_surface = 0;
+    for (const Vec3<T>& p : points) {
+      INFO("p " << hex(p.x) << " " << hex(p.y) << " " << hex(p.z));
+      const bool parity = scene.contains(p, raykit::Containment::parity);
+      CHECK(scene.contains(p, raykit::Containment::winding) == parity);
+      if (scene.on_surface(p)) continue;
+      ++off_surface;
+      inside += parity;
+      const T expected = parity ? (inward ? -1 : 1) : 0;
+      const raykit::BoundedWindingNumber<T> exact = scene.bounded_winding_number(p, 0);
+      CHECK(std::abs(exact.value - expected) <= exact.error_bound);
+      CHECK(exact.error_bound < 1e-6);
+      const raykit::BoundedWindingNumber<T> fast = scene.bounded_winding_number(p, 0.05);
+      CHECK(std::abs(fast.value - expected) <= fast.error_bound);
+      CHECK(fast.error_bound <= 0.05 + 1e-6);
+      CHECK(std::abs(scene.winding_number(p) - expected) <= 1e-6 + exact.error_bound + 1e-6);
+    }
+    CHECK(off_surface * 10 > points.size() * 9);
+    CHECK(inside * 5 > off_surface);  // both answers are well represented
+    CHECK((off_surface - inside) * 5 > off_surface);
+  }
+  TriangleMesh<T> open = ball;
+  open.triangles.erase(open.triangles.begin() + 5);
+  Scene<T> scene(Kernel::exact);
+  scene.add(open);
+  scene.commit();
+  CHECK(scene.odd_edge_count() == 3);
+  CHECK_THROWS_WITH(scene.contains(Vec3<T>{0, 0, 0}, raykit::Containment::parity),
+                    Catch::Contains("3 edges") && Catch::Contains("Containment::winding"));
+  CHECK_THROWS_AS(scene.signed_distance(Vec3<T>{0, 0, 0}), std::invalid_argument);
+  const std::vector<Vec3<T>> some{{0, 0, 0}};
+  CHECK_THROWS_AS(scene.contains(raykit::PointBatch<T>{some.data(), some.size()}), std::invalid_argument);
+  CHECK(scene.contains(Vec3<T>{0, 0, 0}, raykit::Containment::winding));
+  CHECK_FALSE(scene.contains(Vec3<T>{2, 0, 0}, raykit::Containment::winding));
+  CHECK(scene.winding_number(Vec3<T>{0, 0, 0}) < T(0.9995));  // the hole shows: about 1 / 1280
+  CHECK(scene.winding_number(Vec3<T>{0, 0, 0}) > T(0.998));
+}
+
+// Spheres and planes are exact solids, polygons open surfaces; parity refuses planes and
+// polygons by name.
+TEMPLATE_TEST_CASE("scene: winding over spheres, planes and polygons", "[unit]", float, double) {
+  using T = TestType;
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  Scene<T> scene(Kernel::exact);
+  scene.add(raykit::Sphere<T>{{10, 0, 0}, 2});
+  scene.add(cube<T>({0, 0, 0}, 1));
+  scene.commit();
+  CHECK(scene.winding_number(Vec3<T>{10, 1, 0}) == Approx(1).margin(1e-12));
+  CHECK(scene.winding_number(Vec3<T>{10, 2, 0}) == Approx(0.5).margin(1e-12));  // on the sphere
+  CHECK(scene.contains(Vec3<T>{10, 2, 0}, raykit::Containment::parity));
+  CHECK(scene.contains(Vec3<T>{11, 1, 1}, raykit::Containment::parity));
+  CHECK(scene.contains(Vec3<T>{T(0.5), T(0.25), 0}, raykit::Containment::parity));
+  CHECK_FALSE(scene.contains(Vec3<T>{7, 0, 0}, raykit::Containment::parity));
+  CHECK_FALSE(scene.contains(Vec3<T>{10, 0, T(2.5)}, raykit::Containment::parity));
+  // Below the ball, the parity ray (3, 5, 7) from here passes through it: counted by the exact
+  // inside test, not by its two crossings.
+  CHECK_FALSE(scene.contains(Vec3<T>{9, -3, -2}, raykit::Containment::parity));
+  CHECK(scene.contains(Vec3<T>{9, -1, -1}, raykit::Containment::parity));
+  // A square of side 2 at height h above its centre: 4 asin(1 / (1 + h^2)) steradians.
+  Scene<T> square(Kernel::exact);
+  square.add(std::vector<Vec3<T>>{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
+  square.commit();
+  for (const double h : {0.5, 1.0, 3.0}) {
+    const double omega = 4 * std::asin(1 / (1 + h * h));
+    CHECK(square.winding_number(Vec3<T>{0, 0, static_cast<T>(-h)}) == Approx(omega / (4 * pi)).epsilon(1e-6));
+    CHECK(square.winding_number(Vec3<T>{0, 0, static_cast<T>(h)}) == Approx(-omega / (4 * pi)).epsilon(1e-6));
+  }
+  CHECK(square.contains(Vec3<T>{0, 0, 0}, raykit::Containment::winding));  // on it
+  CHECK_FALSE(square.contains(Vec3<T>{0, 0, T(0.1)}, raykit::Containment::winding));
+  CHECK_THROWS_WITH(square.contains(Vec3<T>{0, 0, 1}), Catch::Contains("polygon"));
+  Scene<T> ground(Kernel::exact);
+  ground.add(raykit::Plane<T>{{0, 0, 1}, 0});
+  ground.commit();
+  CHECK(ground.winding_number(Vec3<T>{0, 0, -1}) == 1);
+  CHECK(ground.winding_number(Vec3<T>{0, 0, 1}) == 0);
+  CHECK(ground.contains(Vec3<T>{5, 5, -1}, raykit::Containment::winding));
+  CHECK_THROWS_WITH(ground.contains(Vec3<T>{0, 0, 1}), Catch::Contains("plane"));
+}
+
+// signed_distance: closest_point's distance, negative inside, +0 on the surface; the special
+// values; bad tolerances; queries before commit; every kernel gives the same answers (an
+// embree_native scene's exact ray queries test every primitive).
+TEMPLATE_TEST_CASE("scene: signed_distance and the point queries' special cases", "[unit][special]", float, double) {
+  using T = TestType;
+  const TriangleMesh<T> box = cube<T>({0, 0, 0}, 1);
+  Scene<T> unready(Kernel::exact);
+  CHECK_THROWS_AS(unready.winding_number(Vec3<T>{0, 0, 0}), std::logic_error);
+  CHECK_THROWS_AS(unready.contains(Vec3<T>{0, 0, 0}), std::logic_error);
+  unready.commit();
+  CHECK(unready.signed_distance(Vec3<T>{0, 0, 0}) == std::numeric_limits<T>::infinity());
+  CHECK(unready.winding_number(Vec3<T>{0, 0, 0}) == 0);
+  CHECK_FALSE(unready.contains(Vec3<T>{0, 0, 0}));
+  const std::vector<Vec3<T>> points = containment_points(box);
+  std::vector<std::uint8_t> reference;
+  std::vector<T> reference_distance;
+  for (const Kernel kernel : all_kernels) {
+    INFO("kernel " << kernel_name(kernel));
+    Scene<T> scene(kernel);
+    scene.add(box);
+    scene.commit();
+    CHECK(scene.signed_distance(Vec3<T>{T(0.5), 0, 0}) == T(-0.5));
+    CHECK(scene.signed_distance(Vec3<T>{3, 0, 0}) == 2);
+    CHECK(scene.signed_distance(Vec3<T>{1, T(0.5), T(0.25)}) == 0);
+    CHECK_FALSE(std::signbit(scene.signed_distance(Vec3<T>{1, 1, 1})));
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    CHECK(std::isnan(scene.signed_distance(Vec3<T>{nan, 0, 0})));
+    CHECK(std::isnan(scene.winding_number(Vec3<T>{0, nan, 0})));
+    CHECK(scene.bounded_winding_number(Vec3<T>{0, nan, 0}, 0).error_bound == std::numeric_limits<T>::infinity());
+    CHECK_FALSE(scene.contains(Vec3<T>{0, 0, nan}));
+    CHECK_FALSE(scene.on_surface(Vec3<T>{0, 0, nan}));
+    CHECK_THROWS_AS(scene.bounded_winding_number(Vec3<T>{0, 0, 0}, -1), std::invalid_argument);
+    CHECK_THROWS_AS(scene.bounded_winding_number(Vec3<T>{0, 0, 0}, nan), std::invalid_argument);
+    CHECK_THROWS_AS(scene.contains(raykit::PointBatch<T>{nullptr, 2}), std::invalid_argument);
+    const raykit::PointBatch<T> batch{points.data(), points.size()};
+    const std::vector<std::uint8_t> inside = scene.contains(batch);
+    const std::vector<T> distance = scene.signed_distance(batch);
+    CHECK(scene.contains(batch, raykit::Containment::winding) == inside);
+    CHECK(scene.signed_distance(batch, raykit::Containment::winding) == distance);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const auto closest = scene.closest_point(points[i]);
+      REQUIRE(closest.has_value());
+      CHECK(std::abs(distance[i]) == closest->distance);
+      CHECK((distance[i] < 0) == (inside[i] == 1 && closest->distance > 0));
+    }
+    if (reference.empty()) {
+      reference = inside;
+      reference_distance = distance;
+    }
+    CHECK(inside == reference);
+    CHECK(distance == reference_distance);
+  }
 }

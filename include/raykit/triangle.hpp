@@ -12,6 +12,8 @@
 //   interpolate(hit, v0, v1, v2)                            shading attributes at a hit
 //   closest_point(p, tri)                                   nearest point, distance, barycentrics
 //                                                           (Ericson 2005; triangle/closest_point.hpp)
+//   solid_angle(p, tri)                                     signed solid angle and its error bound
+//                                                           (Van Oosterom & Strackee 1983; triangle/solid_angle.hpp)
 //
 // Include a method's header alone to get that method only: the fast ones
 // (moller_trumbore, watertight, projected) do not pull in the exact arithmetic.
@@ -27,6 +29,7 @@
 #include "raykit/triangle/moller_trumbore.hpp"
 #include "raykit/triangle/order.hpp"
 #include "raykit/triangle/projected.hpp"
+#include "raykit/triangle/solid_angle.hpp"
 #include "raykit/triangle/spawn.hpp"
 #include "raykit/triangle/types.hpp"
 #include "raykit/triangle/watertight.hpp"

@@ -7,7 +7,8 @@ find_package(TBB REQUIRED CONFIG)
 add_library(raykit_scene STATIC
   src/scene.cpp
   src/embree_space.cpp
-  src/clusters.cpp)
+  src/clusters.cpp
+  src/winding_tree.cpp)
 add_library(raykit::scene ALIAS raykit_scene)
 target_include_directories(raykit_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

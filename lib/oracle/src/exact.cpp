@@ -735,6 +735,71 @@ T rounded_distance(const Vec3<T>& p, const Triangle<T>& triangle) {
   });
 }
 
+// The solid angle by Van Oosterom and Strackee in MPFR: the differences p - vertex exactly
+// (2,200 bits hold the difference of any two doubles), everything after that at 320 bits.
+class Multiple {
+ public:
+  explicit Multiple(mpfr_prec_t precision = 320) { mpfr_init2(value_, precision); }
+  ~Multiple() { mpfr_clear(value_); }
+  Multiple(const Multiple&) = delete;
+  Multiple& operator=(const Multiple&) = delete;
+  mpfr_ptr get() { return value_; }
+
+ private:
+  mpfr_t value_;
+};
+
+double multiple_precision_solid_angle(const Vec3<double>& p, const Triangle<double>& triangle) {
+  const Vec3<double> vertices[3] = {triangle.a, triangle.b, triangle.c};
+  Multiple coordinate[3][3];  // coordinate[vertex][axis] = vertex - p, exactly
+  for (int v = 0; v < 3; ++v) {
+    for (int axis = 0; axis < 3; ++axis) {
+      Multiple exact_difference(2200);
+      mpfr_set_d(exact_difference.get(), vertices[v][static_cast<std::size_t>(axis)], MPFR_RNDN);
+      mpfr_sub_d(exact_difference.get(), exact_difference.get(), p[static_cast<std::size_t>(axis)], MPFR_RNDN);
+      mpfr_set(coordinate[v][axis].get(), exact_difference.get(), MPFR_RNDN);
+    }
+  }
+  Multiple term, sum;
+  const auto dot_product = [&](int u, int v, mpfr_ptr out) {
+    mpfr_set_zero(out, 1);
+    for (int axis = 0; axis < 3; ++axis) {
+      mpfr_mul(term.get(), coordinate[u][axis].get(), coordinate[v][axis].get(), MPFR_RNDN);
+      mpfr_add(out, out, term.get(), MPFR_RNDN);
+    }
+  };
+  Multiple lengths[3];
+  for (int v = 0; v < 3; ++v) {
+    dot_product(v, v, lengths[v].get());
+    mpfr_sqrt(lengths[v].get(), lengths[v].get(), MPFR_RNDN);
+  }
+  // det = a . (b x c)
+  Multiple det, cross_component;
+  mpfr_set_zero(det.get(), 1);
+  for (int axis = 0; axis < 3; ++axis) {
+    const int next = (axis + 1) % 3, after = (axis + 2) % 3;
+    mpfr_mul(cross_component.get(), coordinate[1][next].get(), coordinate[2][after].get(), MPFR_RNDN);
+    mpfr_mul(term.get(), coordinate[1][after].get(), coordinate[2][next].get(), MPFR_RNDN);
+    mpfr_sub(cross_component.get(), cross_component.get(), term.get(), MPFR_RNDN);
+    mpfr_mul(cross_component.get(), cross_component.get(), coordinate[0][axis].get(), MPFR_RNDN);
+    mpfr_add(det.get(), det.get(), cross_component.get(), MPFR_RNDN);
+  }
+  // D = |a||b||c| + (a . b)|c| + (b . c)|a| + (c . a)|b|
+  Multiple denominator, pair;
+  mpfr_mul(denominator.get(), lengths[0].get(), lengths[1].get(), MPFR_RNDN);
+  mpfr_mul(denominator.get(), denominator.get(), lengths[2].get(), MPFR_RNDN);
+  for (int v = 0; v < 3; ++v) {
+    const int w = (v + 1) % 3, opposite = (v + 2) % 3;
+    dot_product(v, w, pair.get());
+    mpfr_mul(pair.get(), pair.get(), lengths[opposite].get(), MPFR_RNDN);
+    mpfr_add(denominator.get(), denominator.get(), pair.get(), MPFR_RNDN);
+  }
+  Multiple angle;
+  mpfr_atan2(angle.get(), det.get(), denominator.get(), MPFR_RNDN);
+  mpfr_mul_2ui(angle.get(), angle.get(), 1, MPFR_RNDN);
+  return mpfr_get_d(angle.get(), MPFR_RNDN);
+}
+
 }  // namespace
 
 const char* name(Relation relation) noexcept {
@@ -753,6 +818,23 @@ double distance(const Vec3<double>& p, const Triangle<double>& triangle) {
 }
 float distance(const Vec3<float>& p, const Triangle<float>& triangle) {
   return rounded_distance(p, triangle);
+}
+
+double solid_angle(const Vec3<double>& p, const Triangle<double>& triangle) {
+  if (!(detail::finite3(p) && detail::finite3(triangle.a) && detail::finite3(triangle.b) &&
+        detail::finite3(triangle.c))) {
+    throw std::domain_error("raykit::oracle::solid_angle: a non-finite input: p " + detail::hex(p));
+  }
+  // In the triangle's plane (the exact triple product over Mpzf): 0, the principal value on the triangle.
+  const V3 exact_p = lift(p);
+  if (sign(dot(lift(triangle.a) - exact_p, cross(lift(triangle.b) - exact_p, lift(triangle.c) - exact_p))) == 0) {
+    return 0.0;
+  }
+  return multiple_precision_solid_angle(p, triangle);
+}
+double solid_angle(const Vec3<float>& p, const Triangle<float>& triangle) {
+  return solid_angle(convert<double>(p), Triangle<double>{convert<double>(triangle.a), convert<double>(triangle.b),
+                                                          convert<double>(triangle.c)});
 }
 
 TriangleAnswer<float> intersect(const Ray<float>& ray, const Triangle<float>& triangle) {

@@ -6,6 +6,8 @@
 //   decide(kind, geometry, primitive, c)  that primitive's hits on the query's ray, offered to c
 //   normal_at(kind, hit, ray)             the geometric and shading normals of one of its hits
 //   nearest(kind, primitive, p)           that primitive's closest point to p (point queries)
+//   add_solid_angle(kind, q, sum)         its solid angle at q (winding numbers; not meshes,
+//                                         whose terms come from their WindingTree)
 //
 // A Geometry holds one kind in a Shape (the kinds in PrimitiveKind's order) and dispatches the
 // five with std::visit (end of this file), so a kind that lacks one of them does not compile.
@@ -32,8 +34,10 @@
 #include "raykit/sphere.hpp"
 #include "raykit/triangle.hpp"
 #include "raykit/triangle/closest_point.hpp"
+#include "raykit/triangle/solid_angle.hpp"
 #include "raykit/triangle_mesh.hpp"
 #include "unit_vector.hpp"
+#include "winding_tree.hpp"
 
 namespace raykit::scene_detail {
 
@@ -316,6 +320,41 @@ template <class T>
     if (edge && (!best || edge->distance < best->distance)) best = Nearest<T>{edge->point, edge->distance, 0, 1, 0, 0};
   }
   return best;
+}
+
+// ---- solid angle: the winding number's terms of the kinds that are not meshes --------------
+// (a mesh's come from its WindingTree, winding_tree.hpp). In steradians: 4 pi is w = 1.
+
+// Exactly: 4 pi inside the ball, 0 outside, 2 pi on the sphere (the mean of the two sides).
+template <class T>
+void add_solid_angle(const SphereGeometry<T>& kind, const Vec3<double>& q, SolidAngleSum& sum) noexcept {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const int side = exact_arithmetic::sign_of(
+      [](const auto& p, const auto& centre, const auto& radius) {
+        const auto offset = p - centre;
+        return dot(offset, offset) - radius * radius;
+      },
+      q, convert<double>(kind.sphere.center), static_cast<double>(kind.sphere.radius));
+  sum.add(side < 0 ? 4 * pi : (side == 0 ? 2 * pi : 0.0), 0.0);
+}
+// A plane bounds the half-space behind it (n . p + d < 0, as a closed surface's outward normal):
+// 4 pi there, 0 in front, 2 pi on the plane; exactly.
+template <class T>
+void add_solid_angle(const PlaneGeometry<T>& kind, const Vec3<double>& q, SolidAngleSum& sum) noexcept {
+  constexpr double pi = 3.141592653589793238462643383279502884;
+  const int side = exact_arithmetic::sign_of(
+      [](const auto& p, const auto& normal, const auto& offset) { return dot(normal, p) + offset; }, q,
+      convert<double>(kind.plane.normal), static_cast<double>(kind.plane.d));
+  sum.add(side < 0 ? 4 * pi : (side == 0 ? 2 * pi : 0.0), 0.0);
+}
+// A planar polygon: its fan from vertex 0, each triangle by raykit::solid_angle.
+template <class T>
+void add_solid_angle(const PolygonGeometry<T>& polygon, const Vec3<double>& q, SolidAngleSum& sum) noexcept {
+  const std::vector<Vec3<T>>& v = polygon.vertices;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    const auto angle = solid_angle(q, Triangle<double>{convert<double>(v[0]), convert<double>(v[i]), convert<double>(v[i + 1])});
+    sum.add(angle->value, angle->error_bound);
+  }
 }
 
 // ---- Geometry: a kind with its id, and the five operations on whichever kind it holds ---------

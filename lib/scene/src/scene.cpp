@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,7 @@
 #include "gradual_underflow.hpp"
 #include "query_context.hpp"
 #include "unit_vector.hpp"
+#include "winding_tree.hpp"
 
 namespace raykit {
 
@@ -161,6 +163,41 @@ bool point_query_callback(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
+// ---- inside or outside (contains, signed_distance) ---------------------------------------------
+
+// The direction of the parity rays and of the zero-length on-surface rays: any fixed direction
+// is exact (exact_half_open breaks every tie by one symbolic perturbation), a non-axis one just
+// meets fewer ties on axis-aligned models. Small integers, so tests can aim points at vertices
+// and edges exactly.
+template <class T>
+constexpr Vec3<T> parity_direction{3, 5, 7};
+
+constexpr double pi = 3.141592653589793238462643383279502884;
+
+// The winding number of a sum of solid angles, with its error bound (rounded up to T).
+template <class T>
+BoundedWindingNumber<T> winding_of(const SolidAngleSum& sum) noexcept {
+  constexpr long double four_pi = 4 * 3.141592653589793238462643383279502884L;
+  const long double w = sum.value() / four_pi;
+  const T value = static_cast<T>(w);
+  const long double error = static_cast<long double>(sum.error_bound()) / four_pi * (1 + 0x1p-60L) +
+                            std::abs(w - static_cast<long double>(value)) + std::abs(w) * 0x1p-62L;
+  T bound = static_cast<T>(error);
+  if (static_cast<long double>(bound) < error) bound = std::nextafter(bound, std::numeric_limits<T>::infinity());
+  return {value, bound};
+}
+
+// A hit list sorted by (t, geometry, primitive), each hit once (Embree may visit a primitive
+// twice: a reference split across leaves).
+template <class T>
+void sort_unique(std::vector<Candidate<T>>& hits) {
+  std::sort(hits.begin(), hits.end(), precedes<T>);
+  const auto same = [](const auto& a, const auto& b) {
+    return a.t == b.t && a.geometry == b.geometry && a.primitive == b.primitive;
+  };
+  hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
+}
+
 // ---- validation --------------------------------------------------------------------------------
 
 [[noreturn]] void reject(const std::string& what, const std::string& problem) {
@@ -221,6 +258,21 @@ struct Scene<T>::Impl {
   scene_detail::EmbreeScene embree_scene;
   scene_detail::EmbreeSpace space;
   bool committed = false;
+
+  // What the inside/outside queries need, built on their first use after each commit (the
+  // queries are const and may run concurrently: std::call_once).
+  struct Closedness {
+    std::once_flag built;
+    std::size_t odd_edges = 0;
+    std::string parity_obstacle;  // why parity does not apply; empty when it does
+  };
+  struct WindingTrees {
+    std::once_flag built;
+    std::vector<std::unique_ptr<scene_detail::WindingTree<T>>> of_geometry;  // null unless a mesh
+    double area = 0;                                                         // of every mesh
+  };
+  std::unique_ptr<Closedness> closedness = std::make_unique<Closedness>();
+  std::unique_ptr<WindingTrees> winding_trees = std::make_unique<WindingTrees>();
 
   std::uint32_t add(scene_detail::Shape<T> shape) {
     if (geometries.size() >= std::numeric_limits<std::uint32_t>::max()) {
@@ -293,6 +345,8 @@ struct Scene<T>::Impl {
   void commit() {
     committed = false;
     embree_scene.reset();
+    closedness = std::make_unique<Closedness>();
+    winding_trees = std::make_unique<WindingTrees>();
     scene_detail::Box box = scene_detail::empty_box();
     for (const auto& geometry : geometries) {
       const std::size_t count = scene_detail::primitive_count(*geometry);
@@ -400,15 +454,156 @@ struct Scene<T>::Impl {
     Context context(ray, kernel, scene_detail::Mode::all);
     trace(context);
     std::vector<scene_detail::Candidate<T>>& hits = context.hits;
-    std::sort(hits.begin(), hits.end(), scene_detail::precedes<T>);
-    // Embree may visit a primitive twice (a reference split across leaves): drop repeats.
-    const auto same = [](const auto& a, const auto& b) {
-      return a.t == b.t && a.geometry == b.geometry && a.primitive == b.primitive;
-    };
-    hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
+    scene_detail::sort_unique(hits);
     result.reserve(hits.size());
     for (const auto& hit : hits) result.push_back(scene_detail::make_hit(*geometries[hit.geometry], hit, ray, normals));
     return result;
+  }
+
+  // ---- inside or outside ----
+
+  const Closedness& closed() const {
+    Closedness& data = *closedness;
+    std::call_once(data.built, [&] {
+      std::vector<const TriangleMesh<T>*> meshes;
+      for (const auto& geometry : geometries) {
+        const auto id = std::to_string(geometry->id);
+        if (const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape)) {
+          meshes.push_back(&mesh->mesh);
+        } else if (geometry->kind() == PrimitiveKind::plane && data.parity_obstacle.empty()) {
+          data.parity_obstacle = "geometry " + id + " is a plane, which bounds no solid of finite parity";
+        } else if (geometry->kind() == PrimitiveKind::polygon && data.parity_obstacle.empty()) {
+          data.parity_obstacle = "geometry " + id + " is a polygon, which parity does not count exactly";
+        }
+      }
+      data.odd_edges = scene_detail::odd_edge_count(meshes);
+      if (data.parity_obstacle.empty() && data.odd_edges != 0) {
+        data.parity_obstacle = "the meshes are not closed: " + std::to_string(data.odd_edges) +
+                               " edges are used by an odd number of triangles";
+      }
+    });
+    return data;
+  }
+
+  void require_parity() const {
+    const std::string& obstacle = closed().parity_obstacle;
+    if (!obstacle.empty()) {
+      throw std::invalid_argument("raykit::Scene: Containment::parity needs a closed scene (" + obstacle +
+                                  "); use Containment::winding");
+    }
+  }
+
+  const WindingTrees& trees() const {
+    WindingTrees& data = *winding_trees;
+    std::call_once(data.built, [&] {
+      data.of_geometry.resize(geometries.size());
+      for (const auto& geometry : geometries) {
+        if (const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape)) {
+          data.of_geometry[geometry->id] = std::make_unique<scene_detail::WindingTree<T>>(mesh->mesh);
+          data.area += data.of_geometry[geometry->id]->area();
+        }
+      }
+    });
+    return data;
+  }
+
+  // The scene's solid angle at q; the approximations cost at most tolerance (in units of w).
+  [[nodiscard]] scene_detail::SolidAngleSum solid_angles(const Vec3<double>& q, double tolerance) const {
+    const WindingTrees& data = trees();
+    // Per unit area, so that the approximated nodes (disjoint patches) cost at most
+    // tolerance 4 pi together (1 - 2^-40 for the rounding of the area's sum).
+    const double budget = tolerance > 0 && data.area > 0 ? tolerance * 4 * scene_detail::pi / data.area * (1 - 0x1p-40) : 0;
+    scene_detail::SolidAngleSum sum;
+    for (const auto& geometry : geometries) {
+      std::visit(
+          [&](const auto& kind) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(kind)>, scene_detail::MeshGeometry<T>>) {
+              data.of_geometry[geometry->id]->accumulate(q, budget, sum);
+            } else {
+              scene_detail::add_solid_angle(kind, q, sum);
+            }
+          },
+          geometry->shape);
+    }
+    return sum;
+  }
+
+  [[nodiscard]] BoundedWindingNumber<T> bounded_winding_number(const Vec3<T>& p, double tolerance) const {
+    if (!(tolerance >= 0 && std::isfinite(tolerance))) {
+      throw std::invalid_argument("raykit::Scene::bounded_winding_number: the tolerance must be finite and >= 0");
+    }
+    if (!is_finite(p)) return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity()};
+    return scene_detail::winding_of<T>(solid_angles(convert<double>(p), tolerance));
+  }
+
+  // The exact kernels' ray queries on any scene: embree_native's meshes are Embree's own
+  // triangles, so there every primitive is tested.
+  void trace_exactly(Context& context) const {
+    if (kernel != Kernel::embree_native) return trace(context);
+    for (const std::uint32_t id : planes) {
+      scene_detail::decide(*geometries[id], 0, context);
+      if (context.done()) return;
+    }
+    brute_force(context);
+    if (context.out_of_memory) throw std::bad_alloc();
+  }
+
+  // Exactly on a primitive: the exact hit of the zero-length ray at p.
+  [[nodiscard]] bool on_surface(const Vec3<T>& p) const {
+    if (!is_finite(p)) return false;
+    const Ray<T> ray{p, scene_detail::parity_direction<T>, 0, 0};
+    Context context(ray, Kernel::exact, scene_detail::Mode::any);
+    trace_exactly(context);
+    return context.found;
+  }
+
+  // For p off the surface of a closed scene: an odd number of exact_half_open crossings of the
+  // ray from p, spheres counted by their exact inside test instead (a ray tangent to a sphere
+  // touches it once).
+  [[nodiscard]] bool odd_crossings(const Vec3<T>& p) const {
+    const Ray<T> ray{p, scene_detail::parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
+    Context context(ray, Kernel::exact_half_open, scene_detail::Mode::all);
+    trace_exactly(context);
+    scene_detail::sort_unique(context.hits);
+    std::size_t crossings = 0;
+    for (const auto& hit : context.hits) crossings += geometries[hit.geometry]->kind() == PrimitiveKind::triangle;
+    const Vec3<double> q = convert<double>(p);
+    for (const auto& geometry : geometries) {
+      if (const auto* sphere = std::get_if<scene_detail::SphereGeometry<T>>(&geometry->shape)) {
+        scene_detail::SolidAngleSum inside;
+        scene_detail::add_solid_angle(*sphere, q, inside);
+        crossings += inside.value() > 3 * scene_detail::pi;  // 4 pi strictly inside (p is off the surface)
+      }
+    }
+    return crossings % 2 == 1;
+  }
+
+  // contains for p off the surface (the caller checked parity's precondition).
+  [[nodiscard]] bool contains_off_surface(const Vec3<T>& p, Containment containment) const {
+    if (containment == Containment::parity) return odd_crossings(p);
+    const Vec3<double> q = convert<double>(p);
+    double exact_sum = 0;
+    for (const double tolerance : {0.05, 0.0}) {
+      const BoundedWindingNumber<double> w = scene_detail::winding_of<double>(solid_angles(q, tolerance));
+      if (std::abs(w.value) - 0.5 > w.error_bound) return true;
+      if (0.5 - std::abs(w.value) > w.error_bound) return false;
+      exact_sum = w.value;
+    }
+    if (closed().parity_obstacle.empty()) return odd_crossings(p);
+    return std::abs(exact_sum) >= 0.5;
+  }
+
+  [[nodiscard]] bool contains(const Vec3<T>& p, Containment containment) const {
+    if (!is_finite(p)) return false;
+    return on_surface(p) || contains_off_surface(p, containment);
+  }
+
+  [[nodiscard]] T signed_distance(const Vec3<T>& p, Containment containment) const {
+    if (!is_finite(p)) return std::numeric_limits<T>::quiet_NaN();
+    const std::optional<ClosestPoint<T>> closest = closest_point(p);
+    if (!closest) return std::numeric_limits<T>::infinity();
+    if (closest->distance == 0) return 0;
+    return contains(p, containment) ? -closest->distance : closest->distance;
   }
 
   [[nodiscard]] std::optional<ClosestPoint<T>> closest_point(const Vec3<T>& p) const {
@@ -607,6 +802,80 @@ std::vector<std::optional<ClosestPoint<T>>> Scene<T>::closest_point(PointBatch<T
   impl.require_committed();
   return for_each_item<std::optional<ClosestPoint<T>>>(points.points, points.count, "PointBatch with points",
                                                        [&](const Vec3<T>& p) { return impl.closest_point(p); });
+}
+
+template <class T>
+T Scene<T>::winding_number(const Vec3<T>& p) const {
+  return bounded_winding_number(p, winding_tolerance).value;
+}
+
+template <class T>
+BoundedWindingNumber<T> Scene<T>::bounded_winding_number(const Vec3<T>& p, double tolerance) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
+  return impl.bounded_winding_number(p, tolerance);
+}
+
+template <class T>
+bool Scene<T>::contains(const Vec3<T>& p, Containment containment) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  if (containment == Containment::parity) impl.require_parity();
+  const scene_detail::GradualUnderflow ieee_subnormals;
+  return impl.contains(p, containment);
+}
+
+template <class T>
+T Scene<T>::signed_distance(const Vec3<T>& p, Containment containment) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  if (containment == Containment::parity) impl.require_parity();
+  const scene_detail::GradualUnderflow ieee_subnormals;
+  return impl.signed_distance(p, containment);
+}
+
+template <class T>
+bool Scene<T>::on_surface(const Vec3<T>& p) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  const scene_detail::GradualUnderflow ieee_subnormals;
+  return impl.on_surface(p);
+}
+
+template <class T>
+std::size_t Scene<T>::odd_edge_count() const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return impl.closed().odd_edges;
+}
+
+template <class T>
+std::vector<T> Scene<T>::winding_number(PointBatch<T> points) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  return for_each_item<T>(points.points, points.count, "PointBatch with points", [&](const Vec3<T>& p) {
+    return impl.bounded_winding_number(p, winding_tolerance).value;
+  });
+}
+
+template <class T>
+std::vector<std::uint8_t> Scene<T>::contains(PointBatch<T> points, Containment containment) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  if (containment == Containment::parity) impl.require_parity();
+  return for_each_item<std::uint8_t>(points.points, points.count, "PointBatch with points", [&](const Vec3<T>& p) {
+    return static_cast<std::uint8_t>(impl.contains(p, containment) ? 1 : 0);
+  });
+}
+
+template <class T>
+std::vector<T> Scene<T>::signed_distance(PointBatch<T> points, Containment containment) const {
+  const Impl& impl = require(impl_);
+  impl.require_committed();
+  if (containment == Containment::parity) impl.require_parity();
+  return for_each_item<T>(points.points, points.count, "PointBatch with points",
+                          [&](const Vec3<T>& p) { return impl.signed_distance(p, containment); });
 }
 
 template class Scene<float>;

@@ -90,6 +90,15 @@ bool do_intersect(const Ray<double>& ray, const Triangle<double>& triangle);
 double distance(const Vec3<double>& p, const Triangle<double>& triangle);
 float distance(const Vec3<float>& p, const Triangle<float>& triangle);
 
+// The exact signed solid angle the triangle subtends at p (Van Oosterom and Strackee's formula,
+// raykit/triangle/solid_angle.hpp), rounded to double: 0 exactly when p lies in the triangle's
+// plane (decided over CGAL::Mpzf), else 2 atan2(det, D) evaluated in MPFR from the exact
+// differences vertex - p at 320 bits, which is within a few ulp of the exact angle unless the
+// angle is ill-conditioned (p within about 2^-250 relative of an edge). A non-finite input
+// throws std::domain_error.
+double solid_angle(const Vec3<double>& p, const Triangle<double>& triangle);
+double solid_angle(const Vec3<float>& p, const Triangle<float>& triangle);
+
 // ---- spheres --------------------------------------------------------------------------------
 
 template <class T>

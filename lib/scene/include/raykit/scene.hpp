@@ -143,6 +143,22 @@ struct ClosestPoint {
   T b0, b1, b2;             // a triangle's barycentrics of point; 1, 0, 0 otherwise
 };
 
+// How contains and signed_distance decide whether a point is inside (DESIGN.md section 8).
+//   parity:  exact, for closed scenes: the parity of the exact_half_open crossings of a ray from
+//            the point. Closed: the meshes together use every edge (vertices identified by their
+//            coordinates) an even number of times, and the scene has no plane and no polygon
+//            (spheres are closed); std::invalid_argument otherwise, naming the reason.
+//   winding: any scene: inside iff the generalized winding number w has |w| >= 1/2.
+// A point exactly on the surface is inside with both.
+enum class Containment { parity, winding };
+
+// A winding number with a bound on its error: |value - w| <= error_bound.
+template <class T>
+struct BoundedWindingNumber {
+  T value;
+  T error_bound;
+};
+
 // A point batch without copying: count points starting at points.
 template <class T>
 struct PointBatch {
@@ -201,6 +217,51 @@ class Scene {
   // The batch: the same answers, in point order, on all cores. std::invalid_argument for
   // points == nullptr with count > 0.
   [[nodiscard]] std::vector<std::optional<ClosestPoint<T>>> closest_point(PointBatch<T> points) const;
+
+  // The generalized winding number at p (Jacobson, Kavan and Sorkine-Hornung 2013): the solid
+  // angle the scene subtends at p over 4 pi, signed by the primitives' orientation. A mesh
+  // contributes the sum of its triangles' solid angles (raykit::solid_angle), a polygon that of
+  // its fan, a sphere 1 inside and 0 outside, a plane 1 behind (n . p + d < 0) and 0 in front
+  // (a sphere or plane 1/2 on itself; a triangle 0 at points of its own plane). A closed outward
+  // mesh gives 1 inside and 0 outside; an inward one -1. On a surface the value is the principal
+  // value (the mean of the two sides' limits for a point inside a face).
+  // bounded_winding_number: the value and a bound on its error; tolerance (>= 0, in units of w)
+  // is what the fast approximations (Barill et al. 2018, order 1) may cost at most, 0 for the
+  // exact sums alone; the bound adds every term's rounding, which is tiny except for p within
+  // about 1e-13 (relative) of an edge, where it grows to 1 per nearby triangle.
+  // docs/proofs/winding-number.md proves both. std::invalid_argument for a negative or
+  // non-finite tolerance. p with a NaN or infinite coordinate: NaN, bound +inf.
+  // winding_number: bounded_winding_number(p, winding_tolerance).value.
+  static constexpr double winding_tolerance = 1e-6;
+  [[nodiscard]] T winding_number(const Vec3<T>& p) const;
+  [[nodiscard]] BoundedWindingNumber<T> bounded_winding_number(const Vec3<T>& p, double tolerance) const;
+
+  // Whether p is inside (Containment above; on the surface: inside). winding is certified: the
+  // estimate decides when ||w| - 1/2| exceeds its error bound (first at tolerance 0.05, then at
+  // 0); otherwise a closed scene answers by parity, and only an open one takes |w| >= 1/2 of the
+  // exact sum (p within its rounding of the |w| = 1/2 surface, or next to an edge). false for p
+  // with a NaN or infinite coordinate. The exact ray queries run on the scene's BVH, except in an
+  // embree_native scene, whose meshes are Embree's own triangles: there every primitive is
+  // tested (slow; build a scene of another kernel for point queries).
+  [[nodiscard]] bool contains(const Vec3<T>& p, Containment containment = Containment::parity) const;
+  // The distance to the nearest surface point (closest_point), negative when p is inside
+  // (contains) and off the surface; +0 on it. +inf for a scene without primitives, NaN for p with
+  // a NaN or infinite coordinate. parity's std::invalid_argument as contains.
+  [[nodiscard]] T signed_distance(const Vec3<T>& p, Containment containment = Containment::parity) const;
+  // Whether p lies exactly on a primitive (edges and vertices included): the exact kernel's hit
+  // of the zero-length ray at p. false for p with a NaN or infinite coordinate.
+  [[nodiscard]] bool on_surface(const Vec3<T>& p) const;
+  // The edges the meshes use an odd number of times (vertices identified by coordinates,
+  // triangles with a repeated vertex ignored): 0 for closed meshes.
+  [[nodiscard]] std::size_t odd_edge_count() const;
+
+  // Batches: the same answers, in point order, on all cores; std::invalid_argument for points ==
+  // nullptr with count > 0, and for parity in a scene that is not closed (before any work).
+  [[nodiscard]] std::vector<T> winding_number(PointBatch<T> points) const;
+  [[nodiscard]] std::vector<std::uint8_t> contains(PointBatch<T> points,
+                                                   Containment containment = Containment::parity) const;  // 1 = inside
+  [[nodiscard]] std::vector<T> signed_distance(PointBatch<T> points,
+                                               Containment containment = Containment::parity) const;
 
  private:
   struct Impl;
