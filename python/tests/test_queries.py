@@ -1,5 +1,6 @@
-"""intersect, occluded, all_hits, contains, closest_points against a direct numpy reference,
-every kernel, float32 and float64; broadcasting, bounds, zero-copy views, threads."""
+"""intersect, occluded, all_hits, contains, closest_points, winding_number, signed_distance against
+a direct numpy reference, every kernel, float32 and float64; broadcasting, bounds, zero-copy
+views, threads."""
 
 import threading
 import time
@@ -180,6 +181,66 @@ def test_contains_and_on_surface_match_the_sphere(dtype):
     assert np.array_equal(inside[clear], radius[clear] < 1)
     assert not mesh.on_surface(points).any()
     assert mesh.on_surface(mesh.vertices).all() and mesh.contains(mesh.vertices).all()
+
+
+def numpy_winding_numbers(vertices, faces, points):
+    """The generalized winding number by Van Oosterom and Strackee's formula in float64 numpy,
+    summed over every triangle: a reference independent of raykit's tree."""
+    v = vertices.astype(np.float64)
+    a = v[faces[:, 0]][None, :, :] - points[:, None, :]
+    b = v[faces[:, 1]][None, :, :] - points[:, None, :]
+    c = v[faces[:, 2]][None, :, :] - points[:, None, :]
+    la, lb, lc = (np.linalg.norm(x, axis=-1) for x in (a, b, c))
+    det = np.einsum("kmi,kmi->km", a, np.cross(b, c))
+    dot = lambda x, y: np.einsum("kmi,kmi->km", x, y)  # noqa: E731
+    denominator = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb
+    return (2 * np.arctan2(det, denominator)).sum(axis=1) / (4 * np.pi)
+
+
+def test_winding_number_matches_the_numpy_sum(dtype):
+    mesh = raykit.Mesh(*icosphere(3, dtype))
+    open_mesh = raykit.Mesh(mesh.vertices, mesh.faces[::2])  # every other triangle: open
+    rng = np.random.default_rng(5)
+    points = rng.uniform(-1.5, 1.5, (400, 3)).astype(dtype)
+    for subject in (mesh, open_mesh):
+        expected = numpy_winding_numbers(subject.vertices, subject.faces, points.astype(np.float64))
+        w = subject.winding_number(points)
+        assert w.dtype == dtype
+        np.testing.assert_allclose(w, expected, atol=2e-6 if dtype == np.float64 else 1e-5)
+    radius = np.linalg.norm(points.astype(np.float64), axis=1)
+    clear = np.abs(radius - 1) > 0.02
+    np.testing.assert_allclose(mesh.winding_number(points)[clear], (radius[clear] < 1).astype(float), atol=1e-6)
+    # wound inward: -1 inside, and still inside for contains(method="winding")
+    inward = raykit.Mesh(mesh.vertices, mesh.faces[:, ::-1])
+    np.testing.assert_allclose(inward.winding_number(points)[clear], -(radius[clear] < 1).astype(float), atol=1e-6)
+    assert np.array_equal(inward.contains(points, method="winding"), mesh.contains(points))
+
+
+def test_contains_by_winding_equals_parity_on_a_closed_mesh(dtype):
+    mesh = raykit.Mesh(*icosphere(3, dtype))
+    rng = np.random.default_rng(6)
+    points = np.concatenate([rng.uniform(-1.2, 1.2, (3000, 3)),
+                             mesh.vertices.astype(np.float64) * rng.uniform(0.999, 1.001, (len(mesh.vertices), 1)),
+                             mesh.vertices]).astype(dtype)
+    assert np.array_equal(mesh.contains(points, method="winding"), mesh.contains(points, method="parity"))
+
+
+def test_signed_distance_is_the_closest_distance_signed_by_contains(dtype):
+    mesh = raykit.Mesh(*icosphere(2, dtype))
+    rng = np.random.default_rng(7)
+    points = rng.uniform(-1.5, 1.5, (500, 3)).astype(dtype)
+    points[:10] = mesh.vertices[:10]
+    distance = mesh.closest_points(points).distance
+    inside = mesh.contains(points)
+    for method in ("parity", "winding"):
+        signed = mesh.signed_distance(points, method=method)
+        assert signed.dtype == dtype
+        assert np.array_equal(np.abs(signed), distance)
+        assert np.array_equal(signed < 0, inside & (distance > 0))
+        assert (signed[:10] == 0).all()
+    empty = raykit.Mesh(np.zeros((0, 3), dtype), np.zeros((0, 3), np.int64))
+    assert np.isinf(empty.signed_distance(points[:3], method="winding")).all()
+    assert (empty.winding_number(points[:3]) == 0).all()
 
 
 def test_contiguous_inputs_of_the_right_dtype_are_not_copied(dtype):

@@ -95,8 +95,24 @@ def test_contains_needs_a_closed_mesh():
     vertices, faces = cube()
     open_box = raykit.Mesh(vertices, faces[:-1])
     assert not open_box.is_closed
-    with pytest.raises(ValueError, match="contains needs a closed mesh: 3 edges"):
+    with pytest.raises(ValueError, match="contains needs a closed mesh: 3 edges.*method=\"winding\""):
         open_box.contains([1.0, 1.0, 1.0])
+    with pytest.raises(ValueError, match="signed_distance needs a closed mesh: 3 edges"):
+        open_box.signed_distance([1.0, 1.0, 1.0])
+    assert open_box.contains([1.0, 1.0, 1.0], method="winding").tolist() == [True]
+    with pytest.raises(ValueError, match="unknown method 'even_odd'; the methods are parity, winding"):
+        open_box.contains([1.0, 1.0, 1.0], method="even_odd")
+
+
+@pytest.mark.parametrize("query", ["winding_number", "signed_distance", "contains"])
+def test_point_queries_validate_their_points(query):
+    vertices, faces = cube()
+    mesh = raykit.Mesh(vertices, faces)
+    with pytest.raises(ValueError, match=r"points\[1\] is not finite"):
+        getattr(mesh, query)(np.array([[0.5, 0.5, 0.5], [np.inf, 0, 0]]))
+    with pytest.raises(ValueError, match="points must have shape"):
+        getattr(mesh, query)(np.zeros((2, 2)))
+    assert len(getattr(mesh, query)(np.zeros((0, 3)))) == 0
 
 
 def test_load_errors_name_the_file(tmp_path):

@@ -25,12 +25,6 @@ using raykit::Scene;
 
 constexpr std::size_t kernel_count = 5;  // the enumerators of raykit::Kernel
 
-// The direction of contains()'s parity rays: any fixed direction is exact (exact_half_open
-// breaks every tie by one symbolic perturbation), a non-axis one just meets fewer ties on
-// axis-aligned models. Small integers, so tests can aim points at vertices and edges exactly.
-template <class T>
-constexpr raykit::Vec3<T> parity_direction{3, 5, 7};
-
 template <class T>
 class MeshQueries {
  public:
@@ -119,34 +113,43 @@ class MeshQueries {
     });
   }
 
-  // Points on the closed surface, decided exactly: the exact kernel's hit of the
-  // zero-length ray [0, 0] at the point.
+  // Points on the surface, decided exactly (Scene::on_surface).
   void on_surface(const InRows<T>& points, OutValues<bool> out) const {
     const Vec3Rows<T> rows = rows_of(points, points.shape(0));
     require_length(out, points.shape(0), "on_surface");
     const Scene<T>& exact = scene(Kernel::exact);
-    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = is_on_surface(exact, rows[i]); });
+    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = exact.on_surface(rows[i]); });
   }
 
-  // Inside or on the surface of a closed mesh: on the surface (as on_surface), else an odd
-  // number of exact_half_open crossings along the ray from the point in parity_direction.
-  void contains(const InRows<T>& points, OutValues<bool> out) const {
+  // Inside or on the surface (Scene::contains): parity needs a closed mesh, which the Python
+  // layer checks first (odd_edge_count) to name method="winding" in its error.
+  void contains(const InRows<T>& points, raykit::Containment method, OutValues<bool> out) const {
     const Vec3Rows<T> rows = rows_of(points, points.shape(0));
     require_length(out, points.shape(0), "contains");
     const Scene<T>& exact = scene(Kernel::exact);
-    const Scene<T>& half_open = scene(Kernel::exact_half_open);
-    parallel_for_each(points.shape(0), [&](std::size_t i) {
-      const raykit::Vec3<T> point = rows[i];
-      const Ray<T> parity_ray{point, parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
-      out(i) = is_on_surface(exact, point) || half_open.all_hits(parity_ray, raykit::HitNormals::skipped).size() % 2 == 1;
-    });
+    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = exact.contains(rows[i], method); });
   }
+
+  // The generalized winding number of each point (Scene::winding_number).
+  void winding_number(const InRows<T>& points, OutValues<T> out) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    require_length(out, points.shape(0), "winding_number");
+    const Scene<T>& exact = scene(Kernel::exact);
+    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = exact.winding_number(rows[i]); });
+  }
+
+  // Scene::signed_distance: negative inside, +inf for a mesh without triangles.
+  void signed_distance(const InRows<T>& points, raykit::Containment method, OutValues<T> out) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    require_length(out, points.shape(0), "signed_distance");
+    const Scene<T>& exact = scene(Kernel::exact);
+    parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = exact.signed_distance(rows[i], method); });
+  }
+
+  // Edges used by an odd number of triangles (Scene::odd_edge_count): 0 for a closed mesh.
+  [[nodiscard]] std::size_t odd_edge_count() const { return scene(Kernel::exact).odd_edge_count(); }
 
  private:
-  static bool is_on_surface(const Scene<T>& exact, const raykit::Vec3<T>& point) {
-    return exact.occluded(Ray<T>{point, parity_direction<T>, 0, 0});
-  }
-
   // The scene of a kernel, built on first use. Building runs without the GIL (a BVH of a big
   // mesh takes a while) under the mutex; the mutex is never held while taking the GIL.
   const Scene<T>& scene(Kernel kernel) const {
@@ -185,7 +188,12 @@ void bind_mesh_queries(nb::module_& module, const char* suffix) {
       .def("occluded", &Queries::occluded, nb::arg("rays"), nb::arg("kernel"), nb::arg("out").noconvert())
       .def("all_hits", &Queries::all_hits, nb::arg("rays"), nb::arg("kernel"))
       .def("on_surface", &Queries::on_surface, nb::arg("points").noconvert(), nb::arg("out").noconvert())
-      .def("contains", &Queries::contains, nb::arg("points").noconvert(), nb::arg("out").noconvert())
+      .def("contains", &Queries::contains, nb::arg("points").noconvert(), nb::arg("method"),
+           nb::arg("out").noconvert())
+      .def("winding_number", &Queries::winding_number, nb::arg("points").noconvert(), nb::arg("out").noconvert())
+      .def("signed_distance", &Queries::signed_distance, nb::arg("points").noconvert(), nb::arg("method"),
+           nb::arg("out").noconvert())
+      .def("odd_edge_count", &Queries::odd_edge_count)
       .def("closest_points", &Queries::closest_points, nb::arg("points").noconvert(), nb::arg("point").noconvert(),
            nb::arg("distance").noconvert(), nb::arg("triangle").noconvert(), nb::arg("barycentric").noconvert());
 }

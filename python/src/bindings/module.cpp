@@ -49,6 +49,9 @@ NB_MODULE(_raykit, module) {
       .value("exact", Kernel::exact)
       .value("exact_half_open", Kernel::exact_half_open)
       .value("embree_native", Kernel::embree_native);
+  nb::enum_<raykit::Containment>(module, "Containment")
+      .value("parity", raykit::Containment::parity)
+      .value("winding", raykit::Containment::winding);
   nb::register_exception_translator([](const std::exception_ptr& thrown, void*) {
     try {
       std::rethrow_exception(thrown);

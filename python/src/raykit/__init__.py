@@ -9,6 +9,8 @@ all cores with the GIL released.
     hits = mesh.intersect(origins, np.array([0.0, 0.0, -1.0]))
     print(hits.t[hits.hit], hits.triangle[hits.hit])   # inf / -1 on a miss
     inside = mesh.contains(points)                     # exact, on-surface points count as inside
+    w = mesh.winding_number(points)                    # any mesh: open, holes, soups
+    d = mesh.signed_distance(points, method="winding") # negative inside
 
 Kernels (the ``kernel=`` argument; the same names as raykit::Kernel):
 
@@ -124,18 +126,13 @@ def _kernel(name: str):
     return _raykit.Kernel[name]
 
 
-def _odd_edge_count(vertices: np.ndarray, faces: np.ndarray) -> int:
-    """The number of edges shared by an odd number of triangles, after merging vertices of
-    identical coordinates (raykit decides on coordinates) and ignoring triangles with a repeated
-    vertex (they are never hit)."""
-    _, vertex = np.unique(vertices, axis=0, return_inverse=True)
-    corners = vertex.reshape(-1)[faces]
-    proper = ((corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2])
-              & (corners[:, 2] != corners[:, 0]))
-    corners = corners[proper]
-    edges = np.sort(np.concatenate([corners[:, [0, 1]], corners[:, [1, 2]], corners[:, [2, 0]]]), axis=1)
-    _, uses = np.unique(edges, axis=0, return_counts=True)
-    return int(np.count_nonzero(uses % 2))
+_METHODS = ("parity", "winding")
+
+
+def _method(name: str):
+    if name not in _METHODS:
+        raise ValueError(f"unknown method {name!r}; the methods are {', '.join(_METHODS)}")
+    return _raykit.Containment[name]
 
 
 class Mesh:
@@ -195,10 +192,14 @@ class Mesh:
     @property
     def is_closed(self) -> bool:
         """Every edge is shared by an even number of triangles (vertices compared by
-        coordinates): the condition under which ``contains`` is exact."""
+        coordinates, triangles with a repeated vertex ignored): the condition under which
+        ``contains(method="parity")`` applies."""
+        return self._odd_edge_count() == 0
+
+    def _odd_edge_count(self) -> int:
         if self._odd_edges is None:
-            self._odd_edges = _odd_edge_count(self._vertices, self._faces.astype(np.int64))
-        return self._odd_edges == 0
+            self._odd_edges = self._core.odd_edge_count()
+        return self._odd_edges
 
     def __repr__(self) -> str:
         return f"raykit.Mesh({len(self._vertices)} vertices, {len(self._faces)} triangles, {self.dtype})"
@@ -272,18 +273,49 @@ class Mesh:
         self._core.closest_points(points, point, distance, triangle, barycentric)
         return Closest(point, distance, triangle, barycentric)
 
-    def contains(self, points) -> np.ndarray:
-        """(k,) bool: whether each point is inside the closed mesh, exactly. A point on the
-        surface (``on_surface``) is inside: the solid is closed. Otherwise the parity of the
-        exact_half_open crossings of the ray from the point in direction (3, 5, 7) decides,
-        which is exact for any direction, whatever edges or vertices the ray meets. Raises
-        ValueError when the mesh is not closed (``is_closed``): inside is undefined then."""
-        if not self.is_closed:
-            raise ValueError(f"contains needs a closed mesh: {self._odd_edges} edges are shared "
-                             "by an odd number of triangles")
+    def contains(self, points, method: str = "parity") -> np.ndarray:
+        """(k,) bool: whether each point is inside the mesh. A point on the surface
+        (``on_surface``) is inside with both methods.
+
+        - ``"parity"`` (default): exact, for a closed mesh (``is_closed``): the parity of the
+          exact_half_open crossings of the ray from the point in direction (3, 5, 7), exact for
+          any direction, whatever edges or vertices the ray meets. Raises ValueError when the
+          mesh is not closed: inside is undefined then (use ``method="winding"``).
+        - ``"winding"``: any mesh (open, with holes, overlapping, a soup): inside iff the
+          generalized winding number (``winding_number``) has \|w\| >= 1/2, certified by its
+          error bound; where the bound cannot decide, a closed mesh answers by parity and an open
+          one by the exact sum (README "Point queries")."""
+        core_method = _method(method)
+        if method == "parity" and not self.is_closed:
+            raise ValueError(f"contains needs a closed mesh: {self._odd_edge_count()} edges are shared "
+                             "by an odd number of triangles; use method=\"winding\" for open meshes")
         points = _rows(points, self.dtype, "points")
         out = np.empty(len(points), bool)
-        self._core.contains(points, out)
+        self._core.contains(points, core_method, out)
+        return out
+
+    def winding_number(self, points) -> np.ndarray:
+        """(k,) the generalized winding number of each point, in the mesh's dtype (Jacobson,
+        Kavan and Sorkine-Hornung 2013): the solid angle the triangles subtend at the point over
+        4 pi, signed by their winding; 1 inside a closed outward mesh, 0 outside, -1 inside an
+        inward one, fractional for open meshes. Accurate to 1e-6 plus a rounding bound that is
+        tiny except next to an edge (README "Point queries")."""
+        points = _rows(points, self.dtype, "points")
+        out = np.empty(len(points), self.dtype)
+        self._core.winding_number(points, out)
+        return out
+
+    def signed_distance(self, points, method: str = "parity") -> np.ndarray:
+        """(k,) the distance to the surface (``closest_points``), negative inside
+        (``contains(points, method)``), 0 on the surface; inf for a mesh without triangles.
+        ``method`` as for ``contains`` (parity raises ValueError on an open mesh)."""
+        core_method = _method(method)
+        if method == "parity" and not self.is_closed:
+            raise ValueError(f"signed_distance needs a closed mesh: {self._odd_edge_count()} edges are "
+                             "shared by an odd number of triangles; use method=\"winding\" for open meshes")
+        points = _rows(points, self.dtype, "points")
+        out = np.empty(len(points), self.dtype)
+        self._core.signed_distance(points, core_method, out)
         return out
 
 
