@@ -13,10 +13,11 @@
 // (|c||a| + c.a)) from the origin: rho vanishes exactly when p lies on an edge, where the angle
 // is undefined, and the error bound grows as 1 / rho there.
 //
-// The sign of det is decided exactly (orient3d, Shewchuk 1997), so a point in the triangle's
-// plane gets omega = 0 exactly (outside the triangle the solid angle is 0; on the closed
-// triangle we take the principal value 0, the mean of the two sides' limits +-2 pi) and a
-// point near the plane is never put on the wrong side of the branch cut at omega = +-2 pi.
+// The sign of det is decided exactly (by the computed det when it exceeds its error bound, else
+// by orient3d, Shewchuk 1997), so a point in the triangle's plane gets omega = 0 exactly
+// (outside the triangle the solid angle is 0; on the closed triangle we take the principal
+// value 0, the mean of the two sides' limits +-2 pi) and a point near the plane is never put on
+// the wrong side of the branch cut at omega = +-2 pi.
 // Proof of the error bound: docs/proofs/winding-number.md#solid-angle.
 #pragma once
 
@@ -43,16 +44,19 @@ inline constexpr double solid_angle_error_units = 128.0;
 // Underflow: each of the few dozen operations can lose at most 2^-1074 absolutely.
 inline constexpr double solid_angle_underflow = 0x1p-1000;
 
-[[nodiscard]] inline TriangleSolidAngle solid_angle_of_differences(Vec3<double> a, Vec3<double> b, Vec3<double> c,
-                                                                   int det_sign) noexcept {
+// The solid angle of the triangle (o + a, o + b, o + c) at o; sign_of_det() is the exact sign of
+// det, asked only when the computed det cannot certify it.
+template <class ExactSign>
+[[nodiscard]] TriangleSolidAngle solid_angle_of_differences(Vec3<double> a, Vec3<double> b, Vec3<double> c,
+                                                            const ExactSign& sign_of_det) noexcept {
   constexpr double pi = 3.141592653589793238462643383279502884;
   constexpr double u = 0x1p-53;
-  if (det_sign == 0) return {0.0, 0.0};
   // Scale invariance: bring the largest coordinate near 1 (a power of two, exact but for
-  // underflow of much smaller ones) so that |a||b||c| neither overflows nor underflows.
+  // underflow of much smaller ones) so that |a||b||c| and the squares of det and D neither
+  // overflow nor underflow.
   const double largest = std::max({std::abs(a.x), std::abs(a.y), std::abs(a.z), std::abs(b.x), std::abs(b.y),
                                    std::abs(b.z), std::abs(c.x), std::abs(c.y), std::abs(c.z)});
-  if (largest > 0x1p300 || largest < 0x1p-300) {
+  if (largest > 0x1p100 || largest < 0x1p-100) {
     const int exponent = -std::ilogb(largest);  // up to 1074: 2^exponent itself may overflow
     const auto scale = [exponent](const Vec3<double>& v) {
       return Vec3<double>{std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent)};
@@ -64,15 +68,20 @@ inline constexpr double solid_angle_underflow = 0x1p-1000;
   const double length_a = length(a), length_b = length(b), length_c = length(c);
   const double product = length_a * length_b * length_c;
   const double det = dot(a, cross(b, c));
+  // |computed det - det| <= 42 u |a||b||c| (docs/proofs/winding-number.md#solid-angle): beyond
+  // 64 u of the computed product the computed sign is the exact one.
+  const double perturbation = solid_angle_error_units * u * product + solid_angle_underflow;
+  const int det_sign = std::abs(det) > perturbation / 2 ? (det > 0 ? 1 : -1) : sign_of_det();
+  if (det_sign == 0) return {0.0, 0.0};
   const double denominator = product + dot(a, b) * length_c + dot(b, c) * length_a + dot(c, a) * length_b;
   // On the exact side of the cut: the exact det has det_sign, so (D, det_sign |det|) is at
   // least as close to the exact point (D, det) as the computed one.
   const double numerator = det_sign > 0 ? std::abs(det) : -std::abs(det);
   const double value = 2.0 * std::atan2(numerator, denominator);
   // A disc of radius E around a point at distance rho > E subtends at most asin(E / rho) <=
-  // (pi / 2) E / rho; omega is twice the angle; atan2 adds at most 2 ulp of pi.
-  const double perturbation = solid_angle_error_units * u * product + solid_angle_underflow;
-  const double rho = std::hypot(numerator, denominator) * (1.0 - 0x1p-50);
+  // (pi / 2) E / rho; omega is twice the angle; atan2 adds at most 2 ulp of pi. The squares
+  // cannot overflow (the coordinates are below 2^100); an underflowed rho only widens the bound.
+  const double rho = std::sqrt(numerator * numerator + denominator * denominator) * (1.0 - 0x1p-50);
   if (!(rho > perturbation)) return {value, 4.0 * pi};
   return {value, (pi * perturbation / rho + 0x1p-49) * (1.0 + 0x1p-40)};
 }
@@ -90,14 +99,14 @@ template <class T>
   const Vec3<double> q = convert<double>(p), a = convert<double>(tri.a), b = convert<double>(tri.b),
                      c = convert<double>(tri.c);
   if (!is_finite(q) || !is_finite(a) || !is_finite(b) || !is_finite(c)) return std::nullopt;
-  const int det_sign = exact_arithmetic::orient3d(a, b, c, q);
   // orient3d is the sign of ((b - a) x (c - a)) . (q - a), = -det: q behind the triangle gives a
   // negative orientation and a positive solid angle.
+  const auto det_sign = [&] { return -exact_arithmetic::orient3d(a, b, c, q); };
   if (is_finite(a - q) && is_finite(b - q) && is_finite(c - q)) {
-    return detail::solid_angle_of_differences(a - q, b - q, c - q, -det_sign);
+    return detail::solid_angle_of_differences(a - q, b - q, c - q, det_sign);
   }
   // Differences beyond double's range: a quarter of everything (exact, the angle is the same).
-  return detail::solid_angle_of_differences(a * 0.25 - q * 0.25, b * 0.25 - q * 0.25, c * 0.25 - q * 0.25, -det_sign);
+  return detail::solid_angle_of_differences(a * 0.25 - q * 0.25, b * 0.25 - q * 0.25, c * 0.25 - q * 0.25, det_sign);
 }
 
 }  // namespace raykit

@@ -198,6 +198,19 @@ void sort_unique(std::vector<Candidate<T>>& hits) {
   hits.erase(std::unique(hits.begin(), hits.end(), same), hits.end());
 }
 
+// The sign of a crossing of the triangle by exact_half_open's perturbed direction
+// d' = d + (eps^8, eps^16, eps^32) (raykit/triangle/exact_half_open.hpp): the sign of d' . n,
+// n = (b - a) x (c - a), exactly. +1 where the ray leaves through the front face.
+template <class T>
+int crossing_sign(const Triangle<T>& triangle, const Vec3<T>& direction) noexcept {
+  const Vec3<double> a = convert<double>(triangle.a), b = convert<double>(triangle.b), c = convert<double>(triangle.c);
+  if (const int sign = exact_arithmetic::normal_dot_sign(a, b, c, convert<double>(direction))) return sign;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (const int sign = exact_arithmetic::normal_component_sign(a, b, c, axis)) return sign;
+  }
+  return 0;  // a degenerate triangle, which exact_half_open never reports
+}
+
 // ---- validation --------------------------------------------------------------------------------
 
 [[noreturn]] void reject(const std::string& what, const std::string& problem) {
@@ -270,6 +283,7 @@ struct Scene<T>::Impl {
     std::once_flag built;
     std::vector<std::unique_ptr<scene_detail::WindingTree<T>>> of_geometry;  // null unless a mesh
     double area = 0;                                                         // of every mesh
+    bool any_oriented_closed = false;
   };
   std::unique_ptr<Closedness> closedness = std::make_unique<Closedness>();
   std::unique_ptr<WindingTrees> winding_trees = std::make_unique<WindingTrees>();
@@ -501,31 +515,58 @@ struct Scene<T>::Impl {
         if (const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape)) {
           data.of_geometry[geometry->id] = std::make_unique<scene_detail::WindingTree<T>>(mesh->mesh);
           data.area += data.of_geometry[geometry->id]->area();
+          data.any_oriented_closed = data.any_oriented_closed || data.of_geometry[geometry->id]->oriented_closed();
         }
       }
     });
     return data;
   }
 
-  // The scene's solid angle at q; the approximations cost at most tolerance (in units of w).
-  [[nodiscard]] scene_detail::SolidAngleSum solid_angles(const Vec3<double>& q, double tolerance) const {
+  // The scene's solid angle at p; the approximations cost at most tolerance (in units of w).
+  // Off the surface, the meshes that are closed oriented surfaces add 4 pi times the signed
+  // count of the crossings of one exact_half_open ray from p (exact: every crossing of a closed
+  // surface once, each signed by the side it leaves through); the other meshes their tree's sum.
+  // off_surface: the caller knows that p is not on the surface.
+  [[nodiscard]] scene_detail::SolidAngleSum solid_angles(const Vec3<T>& p, double tolerance,
+                                                         bool off_surface = false) const {
     const WindingTrees& data = trees();
+    const Vec3<double> q = convert<double>(p);
     // Per unit area, so that the approximated nodes (disjoint patches) cost at most
     // tolerance 4 pi together (1 - 2^-40 for the rounding of the area's sum).
     const double budget = tolerance > 0 && data.area > 0 ? tolerance * 4 * scene_detail::pi / data.area * (1 - 0x1p-40) : 0;
+    const bool by_crossings = data.any_oriented_closed && (off_surface || !on_surface(p));
     scene_detail::SolidAngleSum sum;
     for (const auto& geometry : geometries) {
       std::visit(
           [&](const auto& kind) {
             if constexpr (std::is_same_v<std::decay_t<decltype(kind)>, scene_detail::MeshGeometry<T>>) {
-              data.of_geometry[geometry->id]->accumulate(q, budget, sum);
+              const scene_detail::WindingTree<T>& tree = *data.of_geometry[geometry->id];
+              if (!(by_crossings && tree.oriented_closed())) tree.accumulate(q, budget, sum);
             } else {
               scene_detail::add_solid_angle(kind, q, sum);
             }
           },
           geometry->shape);
     }
+    if (by_crossings) sum.add(4 * scene_detail::pi * static_cast<double>(signed_crossings(p)), 0.0);
     return sum;
+  }
+
+  // The winding number of the closed oriented meshes at p off the surface: the crossings of the
+  // exact_half_open ray from p in parity_direction, each +1 or -1 (crossing_sign).
+  [[nodiscard]] std::int64_t signed_crossings(const Vec3<T>& p) const {
+    const WindingTrees& data = trees();
+    const Ray<T> ray{p, scene_detail::parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
+    Context context(ray, Kernel::exact_half_open, scene_detail::Mode::all);
+    trace_exactly(context);
+    scene_detail::sort_unique(context.hits);
+    std::int64_t count = 0;
+    for (const auto& hit : context.hits) {
+      const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometries[hit.geometry]->shape);
+      if (mesh == nullptr || !data.of_geometry[hit.geometry]->oriented_closed()) continue;
+      count += scene_detail::crossing_sign(scene_detail::triangle_of(mesh->mesh, hit.primitive), ray.dir);
+    }
+    return count;
   }
 
   [[nodiscard]] BoundedWindingNumber<T> bounded_winding_number(const Vec3<T>& p, double tolerance) const {
@@ -533,7 +574,7 @@ struct Scene<T>::Impl {
       throw std::invalid_argument("raykit::Scene::bounded_winding_number: the tolerance must be finite and >= 0");
     }
     if (!is_finite(p)) return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity()};
-    return scene_detail::winding_of<T>(solid_angles(convert<double>(p), tolerance));
+    return scene_detail::winding_of<T>(solid_angles(p, tolerance));
   }
 
   // The exact kernels' ray queries on any scene: embree_native's meshes are Embree's own
@@ -581,10 +622,9 @@ struct Scene<T>::Impl {
   // contains for p off the surface (the caller checked parity's precondition).
   [[nodiscard]] bool contains_off_surface(const Vec3<T>& p, Containment containment) const {
     if (containment == Containment::parity) return odd_crossings(p);
-    const Vec3<double> q = convert<double>(p);
     double exact_sum = 0;
     for (const double tolerance : {0.05, 0.0}) {
-      const BoundedWindingNumber<double> w = scene_detail::winding_of<double>(solid_angles(q, tolerance));
+      const BoundedWindingNumber<double> w = scene_detail::winding_of<double>(solid_angles(p, tolerance, true));
       if (std::abs(w.value) - 0.5 > w.error_bound) return true;
       if (0.5 - std::abs(w.value) > w.error_bound) return false;
       exact_sum = w.value;

@@ -73,7 +73,7 @@ WindingTree<T>::WindingTree(const TriangleMesh<T>& mesh) : mesh_(mesh) {
   const std::vector<std::uint32_t> merged = merge_vertices(mesh.positions);
   nodes_.reserve(2 * (count / leaf_triangles + 1));
   nodes_.push_back(Node{});
-  static_cast<void>(build(0, 0, static_cast<std::uint32_t>(count), centroids, merged));
+  oriented_closed_ = build(0, 0, static_cast<std::uint32_t>(count), centroids, merged).empty();
   nodes_.shrink_to_fit();
   cap_edges_.shrink_to_fit();
 }

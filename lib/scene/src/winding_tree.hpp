@@ -64,6 +64,10 @@ class WindingTree {
   void accumulate(const Vec3<double>& q, double budget, SolidAngleSum& sum) const;
 
   [[nodiscard]] double area() const noexcept { return nodes_.empty() ? 0.0 : nodes_[0].area; }
+  // Every edge (vertices identified by coordinates) used as often in each direction: the mesh
+  // is a closed oriented surface (a soup of one included), whose winding number off the
+  // surface is an integer, the signed count of a ray's crossings. An empty mesh is one.
+  [[nodiscard]] bool oriented_closed() const noexcept { return oriented_closed_; }
   // The memory the tree holds, in bytes.
   [[nodiscard]] std::size_t bytes() const noexcept;
 
@@ -93,6 +97,7 @@ class WindingTree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;
   std::vector<std::array<std::uint32_t, 2>> cap_edges_;  // a -> b, vertex indices of the mesh
+  bool oriented_closed_ = true;
 };
 
 // The number of undirected edges (vertices identified by their coordinates) used by an odd
