@@ -5,7 +5,9 @@
 // within 2 ulp of the oracle's correctly rounded t wherever the hit is not coplanar; a triangle or
 // plane exact hit whose exact t exceeds T's range at t = +-max (DESIGN.md section 3). Inputs the
 // oracle rejects (it throws std::exception) are skipped. The triangle cases also check
-// closest_point at the ray's origin against the oracle's exact distance (within 1 ulp).
+// closest_point at the ray's origin against the oracle's exact distance (within 1 ulp) and
+// solid_angle there against the oracle's (within its error bound).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -71,6 +73,16 @@ void check(const families::TriangleCase<T>& c, const std::string& inputs) {
   require(error <= 1, "closest_point distance within 1 ulp",
           where + "\n  distance " + hex(closest->distance) + ", oracle " + hex(distance) + " (" + std::to_string(error) + " ulp)");
   require(closest->b0 >= 0 && closest->b1 >= 0 && closest->b2 >= 0, "closest_point barycentrics >= 0", where);
+  // The solid angle at the ray's origin (raykit/triangle/solid_angle.hpp): within its own error
+  // bound of the oracle's (MPFR from the exact differences; its own error is below 2^-52 of the
+  // angle unless p is within about 2^-250 of an edge, where the bound is 4 pi anyway).
+  const auto angle = raykit::solid_angle(c.ray.origin, c.tri);
+  require(angle.has_value(), "solid_angle answers the finite points and triangles", where);
+  const double exact_angle = oracle::solid_angle(c.ray.origin, c.tri);
+  require(std::abs(angle->value - exact_angle) <= angle->error_bound + 0x1p-52 * std::abs(exact_angle),
+          "solid_angle within its error bound",
+          where + "\n  solid angle " + hex(angle->value) + ", oracle " + hex(exact_angle) + ", bound " +
+              hex(angle->error_bound));
 }
 
 template <class T>

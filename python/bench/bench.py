@@ -1,8 +1,13 @@
-"""raykit's Python queries against Open3D's RaycastingScene and trimesh on the same inputs, in
-one run: rays per second of raykit.Mesh.intersect (every kernel, float32 and float64 meshes),
-points per second of raykit.Mesh.contains and raykit.Mesh.closest_points (against Open3D's
-compute_closest_points and compute_distance), and the leak count of every ray engine. A
-benchmark, not a test: it never fails on timing. Prints Markdown tables.
+"""raykit's Python queries against Open3D's RaycastingScene, libigl and trimesh on the same
+inputs, in one run: rays per second of raykit.Mesh.intersect (every kernel, float32 and float64
+meshes), points per second of raykit.Mesh.contains and raykit.Mesh.closest_points (against
+Open3D's compute_closest_points and compute_distance), winding_number and
+contains(method="winding") (against libigl's fast_winding_number and winding_number, on the
+mesh and on the mesh with every hundredth triangle removed, with the share of points the first
+pass certifies), signed_distance (against Open3D's compute_signed_distance and libigl's
+signed_distance, the signs that differ from raykit's exact parity arbitrated by the CGAL oracle
+of python/tests/arbiter.py), the memory of the point-query data, and the leak count of every
+ray engine. A benchmark, not a test: it never fails on timing. Prints Markdown tables.
 
     python3 python/bench/bench.py [--mesh PATH] [--side N] [--points N] [--repeats N]
                                   [--leak-points N] [--leak-rays N] [--slow N] [--uniform N]
@@ -247,7 +252,8 @@ def main():
         query = np.ascontiguousarray(points, dtype=mesh.dtype)
         out = np.empty(len(query), bool)
         (inside, *seconds), (_, *core) = interleaved(
-            [lambda: mesh.contains(query), lambda: mesh._core.contains(query, out)], arguments.repeats)
+            [lambda: mesh.contains(query), lambda: mesh._core.contains(query, raykit._raykit.Containment.parity, out)],
+            arguments.repeats)
         point_rows.append((f"raykit contains {name}", len(points), None, seconds, core, int(inside.sum())))
         for title, chosen in closest_sets.items():
             query = np.ascontiguousarray(chosen, dtype=mesh.dtype)
@@ -322,12 +328,138 @@ def main():
     table("contains: near-surface points (+-1e-3 of the diagonal)", point_rows, "points", "contains")
     for title, rows in closest_rows.items():
         table(f"closest points: {title}", rows, "points", "closest " + title)
+    winding_tables(reference, meshes, closest_sets, open3d, arguments)
     print(f"\n#### leaks: rays from {arguments.leak_points} points inside the mesh aimed at vertices and "
           "edge midpoints that miss the mesh\n")
     print("| engine | rays | misses |")
     print("|---|---:|---:|")
     for name, count, misses in leak_rows:
         print(f"| {name} | - | - |" if count is None else f"| {name} | {count:,} | {misses:,} |")
+
+
+def resident_megabytes():
+    """The process's resident memory (/proc/self/statm), in MB."""
+    with open("/proc/self/statm") as statm:
+        return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+
+
+def arbitrated_wrong_signs(arbiter, points, inside, claimed_inside, limit=400):
+    """How many of the points where claimed_inside differs from raykit's exact inside are
+    confirmed wrong by the CGAL arbiter (python/tests/arbiter.py), and how many raykit had wrong
+    (must be 0); at most `limit` disagreements are arbitrated (the rest counted as unchecked)."""
+    disagree = np.flatnonzero(claimed_inside != inside)
+    rng = np.random.default_rng(5)
+    claimed_wrong = raykit_wrong = 0
+    for index in disagree[:limit]:
+        side = arbiter.side(points[index], rng)
+        if side == "surface":
+            continue
+        claimed_wrong += claimed_inside[index] != (side == "inside")
+        raykit_wrong += inside[index] != (side == "inside")
+    return len(disagree), claimed_wrong, raykit_wrong, max(0, len(disagree) - limit)
+
+
+def winding_tables(reference, meshes, point_sets, open3d, arguments):
+    """Winding numbers (raykit against libigl), contains(method="winding") with the share the
+    first, 0.05-tolerance pass certifies, and signed distances (against Open3D and libigl, with
+    the wrong signs confirmed by the CGAL arbiter), on the closed mesh and on the mesh with every
+    hundredth triangle removed (holes)."""
+    try:
+        import igl
+    except ImportError:
+        igl = None
+    try:
+        import sys
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+        from arbiter import Arbiter
+        arbiter = Arbiter(reference.vertices.astype(np.float64), reference.faces.astype(np.int64))
+    except Exception as error:  # noqa: BLE001 - the arbiter needs raykit._oracle
+        print(f"\n(no CGAL arbiter: {error})")
+        arbiter = None
+    near = point_sets["near-surface points (+-1e-3 of the diagonal)"]
+    vertices, faces = reference.vertices.astype(np.float64), reference.faces.astype(np.int64)
+    holed_faces = faces[np.arange(len(faces)) % 100 != 0]
+    truth = reference.contains(near)
+    subjects = {"closed": (faces, truth.astype(np.float64)),
+                "1 % of the triangles removed": (holed_faces, None)}
+    memory_rows = []
+    for title, (subject_faces, _) in subjects.items():
+        for name, mesh in meshes.items():
+            before = resident_megabytes()
+            subject = raykit.Mesh(mesh.vertices, subject_faces)  # builds the exact scene (the ray queries')
+            with_rays = resident_megabytes()
+            subject.closest_points(near[:1].astype(mesh.dtype))  # Embree's BVH serves the point queries too
+            subject.winding_number(near[:1].astype(mesh.dtype))  # builds the winding trees
+            memory_rows.append((f"{title}, {name}", with_rays - before, resident_megabytes() - before))
+            del subject
+    print("\n#### memory: resident MB added by a Mesh's exact scene, and with its point-query data\n")
+    print("| mesh | ray queries MB | with closest points and winding numbers MB | x ray queries |")
+    print("|---|---:|---:|---:|")
+    for name, rays_only, with_points in memory_rows:
+        print(f"| {name} | {rays_only:.1f} | {with_points:.1f} | {with_points / rays_only:.2f} |")
+    for title, (subject_faces, exact) in subjects.items():
+        rows = []
+        libigl_rate = None
+        if igl is not None:
+            w, *seconds = median_seconds(lambda: igl.fast_winding_number(vertices, subject_faces, near), arguments.repeats)
+            libigl_rate = len(near) / seconds[0]
+            rows.append(("libigl fast_winding_number (precompute included)", seconds, w, None, "float64"))
+            direct, *seconds = median_seconds(lambda: igl.winding_number(vertices, subject_faces, near), 1)
+            rows.append(("libigl winding_number (hierarchical, Jacobson 2013)", seconds, direct, None, "float64"))
+            if exact is None:  # the open mesh's reference: libigl's sum, on each dtype's vertices
+                exact = {name: igl.winding_number(mesh.vertices.astype(np.float64), subject_faces, near)
+                         for name, mesh in meshes.items()}
+        for name, mesh in meshes.items():
+            subject = mesh if title == "closed" else raykit.Mesh(mesh.vertices, subject_faces)
+            query = np.ascontiguousarray(near, dtype=mesh.dtype)
+            subject.winding_number(query[:8])  # builds the trees
+            w, *seconds = median_seconds(lambda: subject.winding_number(query), arguments.repeats)
+            value, bound = np.empty(len(query), mesh.dtype), np.empty(len(query), mesh.dtype)
+            subject._core.bounded_winding_number(query, 0.05, value, bound)
+            certified = float(np.mean(np.abs(np.abs(value) - 0.5) > bound))
+            rows.append((f"raykit winding_number {name}", seconds, w, certified, name))
+            inside, *seconds = median_seconds(lambda: subject.contains(query, method="winding"), arguments.repeats)
+            rows.append((f"raykit contains(method=\"winding\") {name}", seconds, None, None, name))
+        print(f"\n#### winding numbers, {title}: {len(near):,} near-surface points\n")
+        print("| engine | wall s | Mpoints/s | x libigl fast_winding_number | max abs error | certified at tolerance 0.05 |")
+        print("|---|---:|---:|---:|---:|---:|")
+        for name, seconds, w, certified, dtype in rows:
+            rate = len(near) / seconds[0]
+            ratio = f"{rate / libigl_rate:.2f}" if libigl_rate else "-"
+            expected = exact[dtype] if isinstance(exact, dict) else exact
+            error = "-" if w is None or expected is None else f"{np.max(np.abs(w.astype(np.float64) - expected)):.1e}"
+            share = "-" if certified is None else f"{certified:.4%}"
+            print(f"| {name} | {seconds[0]:.3f} | {rate / 1e6:.3f} | {ratio} | {error} | {share} |")
+    for title, chosen in point_sets.items():
+        rows = []
+        inside = reference.contains(chosen)
+        reference_rate = None
+        if open3d is not None:
+            query = open3d.points(chosen)
+            d, *seconds = median_seconds(lambda: open3d.scene.compute_signed_distance(query).numpy(), arguments.repeats)
+            reference_rate = len(chosen) / seconds[0]
+            rows.append((f"Open3D {open3d.version} compute_signed_distance", seconds, d < 0))
+        if igl is not None and len(chosen) <= 50_000:
+            (d, *_), *seconds = median_seconds(lambda: igl.signed_distance(chosen, vertices, faces), 1)
+            rows.append(("libigl signed_distance (default: pseudonormal)", seconds, d < 0))
+        for name, mesh in meshes.items():
+            query = np.ascontiguousarray(chosen, dtype=mesh.dtype)
+            for method in ("parity", "winding"):
+                d, *seconds = median_seconds(lambda: mesh.signed_distance(query, method=method), arguments.repeats)
+                rows.append((f"raykit signed_distance(method=\"{method}\") {name}", seconds, d < 0))
+        print(f"\n#### signed distance: {title} ({len(chosen):,})\n")
+        print("| engine | wall s | Mpoints/s | x Open3D | signs unlike raykit's exact parity | of them wrong (CGAL) "
+              "| raykit wrong (CGAL) | not arbitrated |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
+        for name, seconds, negative in rows:
+            rate = len(chosen) / seconds[0]
+            ratio = f"{rate / reference_rate:.2f}" if reference_rate else "-"
+            if arbiter is None:
+                counts = (int(np.count_nonzero(negative != inside)), "-", "-", "-")
+            else:
+                counts = arbitrated_wrong_signs(arbiter, chosen.astype(np.float64), inside, negative)
+            print(f"| {name} | {seconds[0]:.3f} | {rate / 1e6:.3f} | {ratio} | " + " | ".join(str(c) for c in counts)
+                  + " |")
 
 
 if __name__ == "__main__":

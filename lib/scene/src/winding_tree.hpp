@@ -71,7 +71,7 @@ class WindingTree {
   // The memory the tree holds, in bytes.
   [[nodiscard]] std::size_t bytes() const noexcept;
 
-  static constexpr std::uint32_t leaf_triangles = 16;
+  static constexpr std::uint32_t leaf_triangles = 32;
 
  private:
   struct Node {

@@ -138,6 +138,19 @@ class MeshQueries {
     parallel_for_each(points.shape(0), [&](std::size_t i) { out(i) = exact.winding_number(rows[i]); });
   }
 
+  // Scene::bounded_winding_number (private: the benchmark's count of certified decisions).
+  void bounded_winding_number(const InRows<T>& points, double tolerance, OutValues<T> value, OutValues<T> bound) const {
+    const Vec3Rows<T> rows = rows_of(points, points.shape(0));
+    require_length(value, points.shape(0), "value");
+    require_length(bound, points.shape(0), "bound");
+    const Scene<T>& exact = scene(Kernel::exact);
+    parallel_for_each(points.shape(0), [&](std::size_t i) {
+      const raykit::BoundedWindingNumber<T> w = exact.bounded_winding_number(rows[i], tolerance);
+      value(i) = w.value;
+      bound(i) = w.error_bound;
+    });
+  }
+
   // Scene::signed_distance: negative inside, +inf for a mesh without triangles.
   void signed_distance(const InRows<T>& points, raykit::Containment method, OutValues<T> out) const {
     const Vec3Rows<T> rows = rows_of(points, points.shape(0));
@@ -194,6 +207,8 @@ void bind_mesh_queries(nb::module_& module, const char* suffix) {
       .def("signed_distance", &Queries::signed_distance, nb::arg("points").noconvert(), nb::arg("method"),
            nb::arg("out").noconvert())
       .def("odd_edge_count", &Queries::odd_edge_count)
+      .def("bounded_winding_number", &Queries::bounded_winding_number, nb::arg("points").noconvert(),
+           nb::arg("tolerance"), nb::arg("value").noconvert(), nb::arg("bound").noconvert())
       .def("closest_points", &Queries::closest_points, nb::arg("points").noconvert(), nb::arg("point").noconvert(),
            nb::arg("distance").noconvert(), nb::arg("triangle").noconvert(), nb::arg("barycentric").noconvert());
 }
