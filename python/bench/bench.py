@@ -337,10 +337,35 @@ def main():
         print(f"| {name} | - | - |" if count is None else f"| {name} | {count:,} | {misses:,} |")
 
 
-def resident_megabytes():
-    """The process's resident memory (/proc/self/statm), in MB."""
+MEMORY_PROBE = """
+import os, sys, numpy as np, raykit
+def resident():
     with open("/proc/self/statm") as statm:
         return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2 ** 20
+data = np.load(sys.argv[1])
+vertices, faces, points = data["vertices"], data["faces"], data["points"]
+before = resident()
+mesh = raykit.Mesh(vertices, faces)  # builds the exact scene (the ray queries')
+mesh.intersect(points, np.ones(3))
+with_rays = resident()
+mesh.closest_points(points)
+mesh.contains(points, method="winding")
+mesh.winding_number(points)
+print(with_rays - before, resident() - before)
+"""
+
+
+def point_query_memory(vertices, faces, points):
+    """(MB added by a Mesh with its ray scene, MB with its point-query data too), measured in a
+    fresh process (python -c MEMORY_PROBE) so that nothing freed earlier is reused."""
+    import subprocess
+    import sys
+    import tempfile
+    with tempfile.NamedTemporaryFile(suffix=".npz") as arrays:
+        np.savez(arrays.name, vertices=vertices, faces=faces, points=points.astype(vertices.dtype))
+        output = subprocess.run([sys.executable, "-c", MEMORY_PROBE, arrays.name], check=True, capture_output=True,
+                                text=True).stdout.split()
+    return float(output[0]), float(output[1])
 
 
 def arbitrated_wrong_signs(arbiter, points, inside, claimed_inside, limit=400):
@@ -385,15 +410,10 @@ def winding_tables(reference, meshes, point_sets, open3d, arguments):
     memory_rows = []
     for title, (subject_faces, _) in subjects.items():
         for name, mesh in meshes.items():
-            before = resident_megabytes()
-            subject = raykit.Mesh(mesh.vertices, subject_faces)  # builds the exact scene (the ray queries')
-            with_rays = resident_megabytes()
-            subject.closest_points(near[:1].astype(mesh.dtype))  # Embree's BVH serves the point queries too
-            subject.winding_number(near[:1].astype(mesh.dtype))  # builds the winding trees
-            memory_rows.append((f"{title}, {name}", with_rays - before, resident_megabytes() - before))
-            del subject
-    print("\n#### memory: resident MB added by a Mesh's exact scene, and with its point-query data\n")
-    print("| mesh | ray queries MB | with closest points and winding numbers MB | x ray queries |")
+            memory_rows.append((f"{title}, {name}", *point_query_memory(mesh.vertices, subject_faces, near[:64])))
+    print("\n#### memory: resident MB a fresh process adds for a Mesh's exact scene, and with its point-query "
+          "data\n")
+    print("| mesh | ray queries MB | with closest points, contains(winding) and winding numbers MB | x ray queries |")
     print("|---|---:|---:|---:|")
     for name, rays_only, with_points in memory_rows:
         print(f"| {name} | {rays_only:.1f} | {with_points:.1f} | {with_points / rays_only:.2f} |")

@@ -31,7 +31,7 @@ def print_table(request):
     yield
     if not ROWS:
         return
-    lines = ["", "| mesh | defect | triangles | points | far from the defects (all right) | near | near and right "
+    lines = ["", "| mesh | defect | triangles | points | far from the defects (all right) | near | near, the closed mesh's answer "
              "| parity |", "|---|---|---:|---:|---:|---:|---:|---|"]
     lines += [f"| {' | '.join(str(cell) for cell in row)} |" for row in ROWS]
     capture = request.config.pluginmanager.getplugin("capturemanager")

@@ -277,16 +277,20 @@ struct Scene<T>::Impl {
   struct Closedness {
     std::once_flag built;
     std::size_t odd_edges = 0;
-    std::string parity_obstacle;  // why parity does not apply; empty when it does
-  };
-  struct WindingTrees {
-    std::once_flag built;
-    std::vector<std::unique_ptr<scene_detail::WindingTree<T>>> of_geometry;  // null unless a mesh
-    double area = 0;                                                         // of every mesh
+    std::string parity_obstacle;         // why parity does not apply; empty when it does
+    std::vector<bool> oriented_closed;   // per geometry: a mesh that is a closed oriented surface
     bool any_oriented_closed = false;
+    double mesh_area = 0;                // of every mesh's triangles
+  };
+  // Each mesh's tree, built when a query first needs it (a closed oriented mesh's only for
+  // points on the surface).
+  struct WindingTrees {
+    explicit WindingTrees(std::size_t count) : built(std::make_unique<std::once_flag[]>(count)), of_geometry(count) {}
+    std::unique_ptr<std::once_flag[]> built;
+    std::vector<std::unique_ptr<scene_detail::WindingTree<T>>> of_geometry;
   };
   std::unique_ptr<Closedness> closedness = std::make_unique<Closedness>();
-  std::unique_ptr<WindingTrees> winding_trees = std::make_unique<WindingTrees>();
+  std::unique_ptr<WindingTrees> winding_trees = std::make_unique<WindingTrees>(0);
 
   std::uint32_t add(scene_detail::Shape<T> shape) {
     if (geometries.size() >= std::numeric_limits<std::uint32_t>::max()) {
@@ -360,7 +364,7 @@ struct Scene<T>::Impl {
     committed = false;
     embree_scene.reset();
     closedness = std::make_unique<Closedness>();
-    winding_trees = std::make_unique<WindingTrees>();
+    winding_trees = std::make_unique<WindingTrees>(geometries.size());
     scene_detail::Box box = scene_detail::empty_box();
     for (const auto& geometry : geometries) {
       const std::size_t count = scene_detail::primitive_count(*geometry);
@@ -480,10 +484,14 @@ struct Scene<T>::Impl {
     Closedness& data = *closedness;
     std::call_once(data.built, [&] {
       std::vector<const TriangleMesh<T>*> meshes;
+      data.oriented_closed.assign(geometries.size(), false);
       for (const auto& geometry : geometries) {
         const auto id = std::to_string(geometry->id);
         if (const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape)) {
           meshes.push_back(&mesh->mesh);
+          data.oriented_closed[geometry->id] = scene_detail::is_oriented_closed(mesh->mesh);
+          data.any_oriented_closed = data.any_oriented_closed || data.oriented_closed[geometry->id];
+          data.mesh_area += scene_detail::surface_area(mesh->mesh);
         } else if (geometry->kind() == PrimitiveKind::plane && data.parity_obstacle.empty()) {
           data.parity_obstacle = "geometry " + id + " is a plane, which bounds no solid of finite parity";
         } else if (geometry->kind() == PrimitiveKind::polygon && data.parity_obstacle.empty()) {
@@ -507,19 +515,14 @@ struct Scene<T>::Impl {
     }
   }
 
-  const WindingTrees& trees() const {
+  // The winding tree of mesh geometry `id`.
+  const scene_detail::WindingTree<T>& tree(std::uint32_t id) const {
     WindingTrees& data = *winding_trees;
-    std::call_once(data.built, [&] {
-      data.of_geometry.resize(geometries.size());
-      for (const auto& geometry : geometries) {
-        if (const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometry->shape)) {
-          data.of_geometry[geometry->id] = std::make_unique<scene_detail::WindingTree<T>>(mesh->mesh);
-          data.area += data.of_geometry[geometry->id]->area();
-          data.any_oriented_closed = data.any_oriented_closed || data.of_geometry[geometry->id]->oriented_closed();
-        }
-      }
+    std::call_once(data.built[id], [&] {
+      data.of_geometry[id] = std::make_unique<scene_detail::WindingTree<T>>(
+          std::get<scene_detail::MeshGeometry<T>>(geometries[id]->shape).mesh);
     });
-    return data;
+    return *data.of_geometry[id];
   }
 
   // The scene's solid angle at p; the approximations cost at most tolerance (in units of w).
@@ -529,19 +532,19 @@ struct Scene<T>::Impl {
   // off_surface: the caller knows that p is not on the surface.
   [[nodiscard]] scene_detail::SolidAngleSum solid_angles(const Vec3<T>& p, double tolerance,
                                                          bool off_surface = false) const {
-    const WindingTrees& data = trees();
+    const Closedness& data = closed();
     const Vec3<double> q = convert<double>(p);
-    // Per unit area, so that the approximated nodes (disjoint patches) cost at most
-    // tolerance 4 pi together (1 - 2^-40 for the rounding of the area's sum).
-    const double budget = tolerance > 0 && data.area > 0 ? tolerance * 4 * scene_detail::pi / data.area * (1 - 0x1p-40) : 0;
+    // Per unit area, so that the approximated nodes (disjoint patches of the meshes) cost at
+    // most tolerance 4 pi together (1 - 2^-40 for the rounding of the area's sum).
+    const double budget =
+        tolerance > 0 && data.mesh_area > 0 ? tolerance * 4 * scene_detail::pi / data.mesh_area * (1 - 0x1p-40) : 0;
     const bool by_crossings = data.any_oriented_closed && (off_surface || !on_surface(p));
     scene_detail::SolidAngleSum sum;
     for (const auto& geometry : geometries) {
       std::visit(
           [&](const auto& kind) {
             if constexpr (std::is_same_v<std::decay_t<decltype(kind)>, scene_detail::MeshGeometry<T>>) {
-              const scene_detail::WindingTree<T>& tree = *data.of_geometry[geometry->id];
-              if (!(by_crossings && tree.oriented_closed())) tree.accumulate(q, budget, sum);
+              if (!(by_crossings && data.oriented_closed[geometry->id])) tree(geometry->id).accumulate(q, budget, sum);
             } else {
               scene_detail::add_solid_angle(kind, q, sum);
             }
@@ -555,7 +558,7 @@ struct Scene<T>::Impl {
   // The winding number of the closed oriented meshes at p off the surface: the crossings of the
   // exact_half_open ray from p in parity_direction, each +1 or -1 (crossing_sign).
   [[nodiscard]] std::int64_t signed_crossings(const Vec3<T>& p) const {
-    const WindingTrees& data = trees();
+    const Closedness& data = closed();
     const Ray<T> ray{p, scene_detail::parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
     Context context(ray, Kernel::exact_half_open, scene_detail::Mode::all);
     trace_exactly(context);
@@ -563,7 +566,7 @@ struct Scene<T>::Impl {
     std::int64_t count = 0;
     for (const auto& hit : context.hits) {
       const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometries[hit.geometry]->shape);
-      if (mesh == nullptr || !data.of_geometry[hit.geometry]->oriented_closed()) continue;
+      if (mesh == nullptr || !data.oriented_closed[hit.geometry]) continue;
       count += scene_detail::crossing_sign(scene_detail::triangle_of(mesh->mesh, hit.primitive), ray.dir);
     }
     return count;

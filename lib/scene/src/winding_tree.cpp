@@ -45,7 +45,75 @@ double expansion_bound_per_area(double distance, double radius) noexcept {
   return 3.0 * radius * radius / (squared_gap * squared_gap) * (1.0 + 0x1p-48);
 }
 
+// The signed uses of the edges of triangles[first .. last) (vertices merged), sorted by
+// edge, the edges whose uses cancel left out: the boundary of that patch. An edge of no length
+// bounds nothing.
+template <class T, class Indices>
+std::vector<EdgeUse> patch_boundary(const TriangleMesh<T>& mesh, const Indices& triangles,
+                                    const std::vector<std::uint32_t>& merged) {
+  std::vector<EdgeUse> uses;
+  for (const std::uint32_t triangle : triangles) {
+    const auto& corners = mesh.triangles[triangle];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t from = merged[corners[k]], to = merged[corners[(k + 1) % 3]];
+      if (from == to) continue;
+      uses.push_back(from < to ? EdgeUse{from, to, 1} : EdgeUse{to, from, -1});
+    }
+  }
+  std::sort(uses.begin(), uses.end(),
+            [](const EdgeUse& x, const EdgeUse& y) { return std::tie(x.low, x.high) < std::tie(y.low, y.high); });
+  std::vector<EdgeUse> combined;
+  for (const EdgeUse& edge : uses) {
+    if (!combined.empty() && combined.back().low == edge.low && combined.back().high == edge.high) {
+      combined.back().uses += edge.uses;
+    } else {
+      combined.push_back(edge);
+    }
+  }
+  combined.erase(std::remove_if(combined.begin(), combined.end(), [](const EdgeUse& e) { return e.uses == 0; }),
+                 combined.end());
+  return combined;
+}
+
+// The triangle indices first .. first + count of a permutation, as a range.
+struct Slots {
+  const std::vector<std::uint32_t>& order;
+  std::uint32_t first, count;
+  [[nodiscard]] auto begin() const { return order.begin() + first; }
+  [[nodiscard]] auto end() const { return order.begin() + first + count; }
+};
+
+// 0 .. count - 1.
+struct AllTriangles {
+  std::uint32_t count;
+  struct Iterator {
+    std::uint32_t i;
+    std::uint32_t operator*() const { return i; }
+    Iterator& operator++() { return ++i, *this; }
+    bool operator!=(const Iterator& other) const { return i != other.i; }
+  };
+  [[nodiscard]] Iterator begin() const { return {0}; }
+  [[nodiscard]] Iterator end() const { return {count}; }
+};
+
 }  // namespace
+
+template <class T>
+bool is_oriented_closed(const TriangleMesh<T>& mesh) {
+  const std::vector<std::uint32_t> merged = merge_vertices(mesh.positions);
+  return patch_boundary(mesh, AllTriangles{static_cast<std::uint32_t>(mesh.triangles.size())}, merged).empty();
+}
+
+template <class T>
+double surface_area(const TriangleMesh<T>& mesh) noexcept {
+  double area = 0;
+  for (const auto& corners : mesh.triangles) {
+    const Vec3<double> a = convert<double>(mesh.positions[corners[0]]), b = convert<double>(mesh.positions[corners[1]]),
+                       c = convert<double>(mesh.positions[corners[2]]);
+    area += length(cross(b - a, c - a)) * 0.5;
+  }
+  return area;
+}
 
 double SolidAngleSum::error_bound() const noexcept {
   const auto n = static_cast<long double>(terms_);
@@ -53,11 +121,6 @@ double SolidAngleSum::error_bound() const noexcept {
   return static_cast<double>((static_cast<long double>(bound_) * (1.0L + n * 0x1p-52L) + summation) * (1.0L + 0x1p-50L));
 }
 
-template <class T>
-struct WindingTree<T>::EdgeUse {
-  std::uint32_t low, high;  // merged vertex indices, low < high
-  std::int64_t uses;        // +1 per traversal low -> high, -1 per high -> low
-};
 
 template <class T>
 WindingTree<T>::WindingTree(const TriangleMesh<T>& mesh) : mesh_(mesh) {
@@ -73,7 +136,7 @@ WindingTree<T>::WindingTree(const TriangleMesh<T>& mesh) : mesh_(mesh) {
   const std::vector<std::uint32_t> merged = merge_vertices(mesh.positions);
   nodes_.reserve(2 * (count / leaf_triangles + 1));
   nodes_.push_back(Node{});
-  oriented_closed_ = build(0, 0, static_cast<std::uint32_t>(count), centroids, merged).empty();
+  static_cast<void>(build(0, 0, static_cast<std::uint32_t>(count), centroids, merged));
   nodes_.shrink_to_fit();
   cap_edges_.shrink_to_fit();
 }
@@ -127,7 +190,7 @@ void WindingTree<T>::summarise(Node& node) const {
 }
 
 template <class T>
-std::vector<typename WindingTree<T>::EdgeUse> WindingTree<T>::build(std::uint32_t index, std::uint32_t first,
+std::vector<EdgeUse> WindingTree<T>::build(std::uint32_t index, std::uint32_t first,
                                                                      std::uint32_t count,
                                                                      const std::vector<Vec3<double>>& centroids,
                                                                      const std::vector<std::uint32_t>& merged) {
@@ -137,30 +200,7 @@ std::vector<typename WindingTree<T>::EdgeUse> WindingTree<T>::build(std::uint32_
   nodes_[index].cap_first = nodes_[index].cap_count = 0;
   nodes_[index].has_cap = false;
   summarise(nodes_[index]);
-  std::vector<EdgeUse> boundary;
-  if (count <= leaf_triangles) {
-    for (std::uint32_t slot = first; slot < first + count; ++slot) {
-      const auto& corners = mesh_.triangles[order_[slot]];
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::uint32_t from = merged[corners[k]], to = merged[corners[(k + 1) % 3]];
-        if (from == to) continue;  // an edge of no length bounds nothing
-        boundary.push_back(from < to ? EdgeUse{from, to, 1} : EdgeUse{to, from, -1});
-      }
-    }
-    std::sort(boundary.begin(), boundary.end(),
-              [](const EdgeUse& x, const EdgeUse& y) { return std::tie(x.low, x.high) < std::tie(y.low, y.high); });
-    std::vector<EdgeUse> combined;
-    for (const EdgeUse& edge : boundary) {
-      if (!combined.empty() && combined.back().low == edge.low && combined.back().high == edge.high) {
-        combined.back().uses += edge.uses;
-      } else {
-        combined.push_back(edge);
-      }
-    }
-    combined.erase(std::remove_if(combined.begin(), combined.end(), [](const EdgeUse& e) { return e.uses == 0; }),
-                   combined.end());
-    return combined;
-  }
+  if (count <= leaf_triangles) return patch_boundary(mesh_, Slots{order_, first, count}, merged);
   // Split at the median centroid along the widest axis of the centroids (ties by index).
   Box spread = empty_box();
   for (std::uint32_t slot = first; slot < first + count; ++slot) extend(spread, centroids[order_[slot]]);
@@ -298,6 +338,10 @@ std::size_t odd_edge_count(const std::vector<const TriangleMesh<T>*>& meshes) {
 template class WindingTree<float>;
 template class WindingTree<double>;
 template std::size_t odd_edge_count(const std::vector<const TriangleMesh<float>*>&);
+template bool is_oriented_closed(const TriangleMesh<float>&);
+template bool is_oriented_closed(const TriangleMesh<double>&);
+template double surface_area(const TriangleMesh<float>&) noexcept;
+template double surface_area(const TriangleMesh<double>&) noexcept;
 template std::size_t odd_edge_count(const std::vector<const TriangleMesh<double>*>&);
 
 }  // namespace raykit::scene_detail

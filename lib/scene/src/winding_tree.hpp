@@ -53,6 +53,12 @@ class SolidAngleSum {
   std::size_t terms_ = 0;
 };
 
+// An undirected edge of merged vertices and its signed use count.
+struct EdgeUse {
+  std::uint32_t low, high;  // merged vertex indices, low < high
+  std::int64_t uses;        // +1 per traversal low -> high, -1 per high -> low
+};
+
 template <class T>
 class WindingTree {
  public:
@@ -64,10 +70,7 @@ class WindingTree {
   void accumulate(const Vec3<double>& q, double budget, SolidAngleSum& sum) const;
 
   [[nodiscard]] double area() const noexcept { return nodes_.empty() ? 0.0 : nodes_[0].area; }
-  // Every edge (vertices identified by coordinates) used as often in each direction: the mesh
-  // is a closed oriented surface (a soup of one included), whose winding number off the
-  // surface is an integer, the signed count of a ray's crossings. An empty mesh is one.
-  [[nodiscard]] bool oriented_closed() const noexcept { return oriented_closed_; }
+
   // The memory the tree holds, in bytes.
   [[nodiscard]] std::size_t bytes() const noexcept;
 
@@ -86,8 +89,6 @@ class WindingTree {
     std::uint32_t cap_first, cap_count;  // its boundary edges in cap_edges_ (a closed patch: none)
     bool has_cap;                        // whether the node answers by its cap
   };
-  struct EdgeUse;  // an undirected edge of merged vertices and its signed use count
-
   std::vector<EdgeUse> build(std::uint32_t node, std::uint32_t first, std::uint32_t count,
                              const std::vector<Vec3<double>>& centroids, const std::vector<std::uint32_t>& merged);
   void summarise(Node& node) const;
@@ -97,8 +98,17 @@ class WindingTree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;
   std::vector<std::array<std::uint32_t, 2>> cap_edges_;  // a -> b, vertex indices of the mesh
-  bool oriented_closed_ = true;
 };
+
+// Every edge (vertices identified by coordinates) used as often in each direction: the mesh is
+// a closed oriented surface (a soup of one included), whose winding number off the surface is
+// an integer, the signed count of a ray's crossings. An empty mesh is one.
+template <class T>
+[[nodiscard]] bool is_oriented_closed(const TriangleMesh<T>& mesh);
+
+// The sum of the triangles' areas, |(b - a) x (c - a)| / 2 in double.
+template <class T>
+[[nodiscard]] double surface_area(const TriangleMesh<T>& mesh) noexcept;
 
 // The number of undirected edges (vertices identified by their coordinates) used by an odd
 // number of triangles of these meshes together, ignoring triangles with a repeated vertex: 0
