@@ -40,6 +40,7 @@
 #include "embree_device.hpp"  // lib/scene/src: the Embree error handling, tested directly
 #include "raykit/scene.hpp"
 #include "raykit/triangle/closest_point.hpp"
+#include "raykit/triangle/solid_angle.hpp"
 #include "support/closed_meshes.hpp"
 #include "support/hexfloat.hpp"
 #include "support/off_reader.hpp"
@@ -1610,6 +1611,33 @@ TEMPLATE_TEST_CASE("scene: winding numbers of closed, inward and open meshes", "
   CHECK_THROWS_AS(scene.contains(raykit::PointBatch<T>{some.data(), some.size()}), std::invalid_argument);
   CHECK(scene.contains(Vec3<T>{0, 0, 0}, raykit::Containment::winding));
   CHECK_FALSE(scene.contains(Vec3<T>{2, 0, 0}, raykit::Containment::winding));
+  // Open meshes with few holes are answered through their boundary fill (the closed whole's
+  // signed crossings minus the fill's solid angle), with many through the tree: both against
+  // the direct sum of every triangle's solid_angle.
+  for (const std::size_t every : {std::size_t{97}, std::size_t{2}}) {
+    TriangleMesh<T> holed = ball;
+    for (std::size_t i = 0; i < holed.triangles.size(); i += every - 1) holed.triangles.erase(holed.triangles.begin() + static_cast<std::ptrdiff_t>(i));
+    Scene<T> holed_scene(Kernel::exact);
+    holed_scene.add(holed);
+    holed_scene.commit();
+    INFO("every " << every << "th triangle removed");
+    for (const Vec3<T>& p : points) {
+      if (holed_scene.on_surface(p)) continue;
+      long double direct = 0, direct_bound = 0;
+      for (const auto& corners : holed.triangles) {
+        const auto angle = raykit::solid_angle(p, raykit::Triangle<T>{holed.positions[corners[0]], holed.positions[corners[1]],
+                                                                      holed.positions[corners[2]]});
+        REQUIRE(angle.has_value());
+        direct += angle->value;
+        direct_bound += angle->error_bound + 1e-16 * std::abs(angle->value);
+      }
+      constexpr long double four_pi = 4 * 3.141592653589793238462643383279502884L;
+      const raykit::BoundedWindingNumber<T> w = holed_scene.bounded_winding_number(p, 0);
+      INFO("p " << hex(p.x) << " " << hex(p.y) << " " << hex(p.z) << ": " << w.value << " +- " << w.error_bound
+                << ", direct " << static_cast<double>(direct / four_pi));
+      CHECK(std::abs(static_cast<long double>(w.value) - direct / four_pi) <= w.error_bound + direct_bound / four_pi + 1e-15L);
+    }
+  }
   CHECK(scene.winding_number(Vec3<T>{0, 0, 0}) < T(0.9995));  // the hole shows: about 1 / 1280
   CHECK(scene.winding_number(Vec3<T>{0, 0, 0}) > T(0.998));
 }

@@ -101,7 +101,8 @@ def test_queries_answer_each_ray_as_alone_or_refuse_clearly(dtype, shape, data, 
         return
     assert np.array_equal(occluded, hits.hit)
     count = len(hits.t)
-    rows = lambda a: np.broadcast_to(np.asarray(a).reshape(-1, 3), (count, 3)) if np.ndim(a) == 1 else a
+    # a single row, (3,) or (1, 3), is broadcast to every ray, as raykit does
+    rows = lambda a: np.broadcast_to(np.asarray(a).reshape(-1, 3), (count, 3)) if np.size(a) == 3 else a  # noqa: E731
     for i in range(count):
         origin, direction = np.asarray(rows(origins))[i], np.asarray(rows(directions))[i]
         alone = mesh.intersect(origin, direction, kernel=kernel, tmin=tmin, tmax=tmax)

@@ -280,6 +280,7 @@ struct Scene<T>::Impl {
     std::string parity_obstacle;         // why parity does not apply; empty when it does
     std::vector<bool> oriented_closed;   // per geometry: a mesh that is a closed oriented surface
     bool any_oriented_closed = false;
+    bool any_open_mesh = false;          // a mesh that is not a closed oriented surface
     double mesh_area = 0;                // of every mesh's triangles
   };
   // Each mesh's tree, built when a query first needs it (a closed oriented mesh's only for
@@ -289,8 +290,17 @@ struct Scene<T>::Impl {
     std::unique_ptr<std::once_flag[]> built;
     std::vector<std::unique_ptr<scene_detail::WindingTree<T>>> of_geometry;
   };
+  // Each open mesh's boundary fill (scene_detail::boundary_fill) as a scene of its own, of
+  // kernel exact_half_open, when the fill has at most a quarter as many triangles as the mesh
+  // (else null: the mesh's tree answers); built when a query first needs it.
+  struct Fills {
+    explicit Fills(std::size_t count) : built(std::make_unique<std::once_flag[]>(count)), of_geometry(count) {}
+    std::unique_ptr<std::once_flag[]> built;
+    std::vector<std::unique_ptr<Scene<T>>> of_geometry;
+  };
   std::unique_ptr<Closedness> closedness = std::make_unique<Closedness>();
   std::unique_ptr<WindingTrees> winding_trees = std::make_unique<WindingTrees>(0);
+  std::unique_ptr<Fills> fills = std::make_unique<Fills>(0);
 
   std::uint32_t add(scene_detail::Shape<T> shape) {
     if (geometries.size() >= std::numeric_limits<std::uint32_t>::max()) {
@@ -365,6 +375,7 @@ struct Scene<T>::Impl {
     embree_scene.reset();
     closedness = std::make_unique<Closedness>();
     winding_trees = std::make_unique<WindingTrees>(geometries.size());
+    fills = std::make_unique<Fills>(geometries.size());
     scene_detail::Box box = scene_detail::empty_box();
     for (const auto& geometry : geometries) {
       const std::size_t count = scene_detail::primitive_count(*geometry);
@@ -491,6 +502,7 @@ struct Scene<T>::Impl {
           meshes.push_back(&mesh->mesh);
           data.oriented_closed[geometry->id] = scene_detail::is_oriented_closed(mesh->mesh);
           data.any_oriented_closed = data.any_oriented_closed || data.oriented_closed[geometry->id];
+          data.any_open_mesh = data.any_open_mesh || !data.oriented_closed[geometry->id];
           data.mesh_area += scene_detail::surface_area(mesh->mesh);
         } else if (geometry->kind() == PrimitiveKind::plane && data.parity_obstacle.empty()) {
           data.parity_obstacle = "geometry " + id + " is a plane, which bounds no solid of finite parity";
@@ -525,10 +537,40 @@ struct Scene<T>::Impl {
     return *data.of_geometry[id];
   }
 
+  // The fill scene of mesh geometry `id`, or null when the tree is the cheaper answer.
+  const Scene<T>* fill(std::uint32_t id) const {
+    Fills& data = *fills;
+    std::call_once(data.built[id], [&] {
+      const TriangleMesh<T>& mesh = std::get<scene_detail::MeshGeometry<T>>(geometries[id]->shape).mesh;
+      const std::vector<std::array<std::uint32_t, 3>> triangles = scene_detail::boundary_fill(mesh);
+      if (triangles.empty() || triangles.size() * 4 > mesh.triangles.size()) return;
+      TriangleMesh<T> filler;  // the fill's vertices only, bit for bit the mesh's
+      std::vector<std::uint32_t> index(mesh.positions.size(), std::numeric_limits<std::uint32_t>::max());
+      for (const auto& corners : triangles) {
+        std::array<std::uint32_t, 3> renumbered{};
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (index[corners[k]] == std::numeric_limits<std::uint32_t>::max()) {
+            index[corners[k]] = static_cast<std::uint32_t>(filler.positions.size());
+            filler.positions.push_back(mesh.positions[corners[k]]);
+          }
+          renumbered[k] = index[corners[k]];
+        }
+        filler.triangles.push_back(renumbered);
+      }
+      auto scene = std::make_unique<Scene<T>>(Kernel::exact_half_open);
+      scene->add(filler);
+      scene->commit();
+      data.of_geometry[id] = std::move(scene);
+    });
+    return data.of_geometry[id].get();
+  }
+
   // The scene's solid angle at p; the approximations cost at most tolerance (in units of w).
-  // Off the surface, the meshes that are closed oriented surfaces add 4 pi times the signed
-  // count of the crossings of one exact_half_open ray from p (exact: every crossing of a closed
-  // surface once, each signed by the side it leaves through); the other meshes their tree's sum.
+  // Off the surface, a mesh that is a closed oriented surface adds 4 pi times the signed count
+  // of the crossings of one exact_half_open ray from p (exact: every crossing of a closed
+  // surface once, each signed by the side it leaves through). An open mesh with a small
+  // boundary fill F (off F too) adds that of the closed whole, mesh + F, on the same ray, minus
+  // F's solid angle (F's own tree); any other mesh its tree's sum.
   // off_surface: the caller knows that p is not on the surface.
   [[nodiscard]] scene_detail::SolidAngleSum solid_angles(const Vec3<T>& p, double tolerance,
                                                          bool off_surface = false) const {
@@ -538,27 +580,44 @@ struct Scene<T>::Impl {
     // most tolerance 4 pi together (1 - 2^-40 for the rounding of the area's sum).
     const double budget =
         tolerance > 0 && data.mesh_area > 0 ? tolerance * 4 * scene_detail::pi / data.mesh_area * (1 - 0x1p-40) : 0;
-    const bool by_crossings = data.any_oriented_closed && (off_surface || !on_surface(p));
+    const bool off = (data.any_oriented_closed || data.any_open_mesh) && (off_surface || !on_surface(p));
+    std::vector<bool> by_crossings(geometries.size(), false);
+    std::int64_t crossings = 0;
     scene_detail::SolidAngleSum sum;
     for (const auto& geometry : geometries) {
       std::visit(
           [&](const auto& kind) {
             if constexpr (std::is_same_v<std::decay_t<decltype(kind)>, scene_detail::MeshGeometry<T>>) {
-              if (!(by_crossings && data.oriented_closed[geometry->id])) tree(geometry->id).accumulate(q, budget, sum);
+              const std::uint32_t id = geometry->id;
+              const Scene<T>* filler = off && !data.oriented_closed[id] ? fill(id) : nullptr;
+              if (off && data.oriented_closed[id]) {
+                by_crossings[id] = true;
+              } else if (filler != nullptr && !filler->impl_->on_surface(p)) {
+                by_crossings[id] = true;
+                const scene_detail::SolidAngleSum fill_sum = filler->impl_->solid_angles(p, tolerance, true);
+                const auto fill_value = static_cast<double>(fill_sum.value());
+                sum.add(-fill_value, fill_sum.error_bound() + std::abs(fill_value) * 0x1p-52);
+                crossings += filler->impl_->signed_crossings(p, std::vector<bool>{true});
+              } else {
+                tree(id).accumulate(q, budget, sum);
+              }
             } else {
               scene_detail::add_solid_angle(kind, q, sum);
             }
           },
           geometry->shape);
     }
-    if (by_crossings) sum.add(4 * scene_detail::pi * static_cast<double>(signed_crossings(p)), 0.0);
+    if (std::find(by_crossings.begin(), by_crossings.end(), true) != by_crossings.end()) {
+      crossings += signed_crossings(p, by_crossings);
+    }
+    if (crossings != 0) sum.add(4 * scene_detail::pi * static_cast<double>(crossings), 0.0);
     return sum;
   }
 
-  // The winding number of the closed oriented meshes at p off the surface: the crossings of the
-  // exact_half_open ray from p in parity_direction, each +1 or -1 (crossing_sign).
-  [[nodiscard]] std::int64_t signed_crossings(const Vec3<T>& p) const {
-    const Closedness& data = closed();
+  // The crossings of the meshes `counted` (by geometry id) by the exact_half_open ray from p in
+  // parity_direction, each +1 or -1 (crossing_sign): their winding number where they are
+  // closed oriented surfaces.
+  [[nodiscard]] std::int64_t signed_crossings(const Vec3<T>& p, const std::vector<bool>& counted) const {
     const Ray<T> ray{p, scene_detail::parity_direction<T>, 0, std::numeric_limits<T>::infinity()};
     Context context(ray, Kernel::exact_half_open, scene_detail::Mode::all);
     trace_exactly(context);
@@ -566,7 +625,7 @@ struct Scene<T>::Impl {
     std::int64_t count = 0;
     for (const auto& hit : context.hits) {
       const auto* mesh = std::get_if<scene_detail::MeshGeometry<T>>(&geometries[hit.geometry]->shape);
-      if (mesh == nullptr || !data.oriented_closed[hit.geometry]) continue;
+      if (mesh == nullptr || !counted[hit.geometry]) continue;
       count += scene_detail::crossing_sign(scene_detail::triangle_of(mesh->mesh, hit.primitive), ray.dir);
     }
     return count;

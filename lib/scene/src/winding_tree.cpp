@@ -105,6 +105,50 @@ bool is_oriented_closed(const TriangleMesh<T>& mesh) {
 }
 
 template <class T>
+std::vector<std::array<std::uint32_t, 3>> boundary_fill(const TriangleMesh<T>& mesh) {
+  const std::vector<std::uint32_t> merged = merge_vertices(mesh.positions);
+  const std::vector<EdgeUse> boundary =
+      patch_boundary(mesh, AllTriangles{static_cast<std::uint32_t>(mesh.triangles.size())}, merged);
+  // The boundary's directed edges a -> b, by a; every vertex has as many in as out (the boundary
+  // of a sum of triangles is a sum of closed walks).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const EdgeUse& edge : boundary) {
+    for (std::int64_t k = 0; k < std::llabs(edge.uses); ++k) {
+      edges.push_back(edge.uses > 0 ? std::pair{edge.low, edge.high} : std::pair{edge.high, edge.low});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  // next_unused[the first edge of a vertex's run]: the next edge of that run not yet walked.
+  std::vector<std::size_t> next_unused(edges.size());
+  std::iota(next_unused.begin(), next_unused.end(), std::size_t{0});
+  const auto run_of = [&](std::uint32_t vertex) {
+    const auto found = std::lower_bound(edges.begin(), edges.end(), std::pair{vertex, std::uint32_t{0}});
+    return static_cast<std::size_t>(found - edges.begin());
+  };
+  std::vector<bool> used(edges.size(), false);
+  std::vector<std::array<std::uint32_t, 3>> fill;
+  std::vector<std::uint32_t> walk;
+  for (std::size_t start = 0; start < edges.size(); ++start) {
+    if (used[start]) continue;
+    used[start] = true;
+    walk.assign({edges[start].first});
+    std::uint32_t at = edges[start].second;
+    while (at != walk.front()) {
+      walk.push_back(at);
+      const std::size_t run = run_of(at);
+      std::size_t& next = next_unused[run];
+      while (next < edges.size() && edges[next].first == at && used[next]) ++next;
+      if (next >= edges.size() || edges[next].first != at) break;  // unreachable: in = out everywhere
+      used[next] = true;
+      at = edges[next].second;
+    }
+    // The fan (v0, v_{i+1}, v_i) has the walk, reversed, as its boundary.
+    for (std::size_t i = 1; i + 1 < walk.size(); ++i) fill.push_back({walk[0], walk[i + 1], walk[i]});
+  }
+  return fill;
+}
+
+template <class T>
 double surface_area(const TriangleMesh<T>& mesh) noexcept {
   double area = 0;
   for (const auto& corners : mesh.triangles) {
@@ -339,6 +383,8 @@ template class WindingTree<float>;
 template class WindingTree<double>;
 template std::size_t odd_edge_count(const std::vector<const TriangleMesh<float>*>&);
 template bool is_oriented_closed(const TriangleMesh<float>&);
+template std::vector<std::array<std::uint32_t, 3>> boundary_fill(const TriangleMesh<float>&);
+template std::vector<std::array<std::uint32_t, 3>> boundary_fill(const TriangleMesh<double>&);
 template bool is_oriented_closed(const TriangleMesh<double>&);
 template double surface_area(const TriangleMesh<float>&) noexcept;
 template double surface_area(const TriangleMesh<double>&) noexcept;

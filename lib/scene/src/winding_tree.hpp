@@ -106,6 +106,16 @@ class WindingTree {
 template <class T>
 [[nodiscard]] bool is_oriented_closed(const TriangleMesh<T>& mesh);
 
+// Triangles (indices into mesh.positions) that close the mesh: its boundary (the edges whose
+// uses in the two directions do not cancel, vertices identified by coordinates) split into
+// closed walks, each filled by the fan from its first vertex, wound so that the mesh and the
+// fill together use every edge as often in each direction. The winding number of the mesh is
+// then that of the closed whole (an integer: signed ray crossings) minus the fill's, which is
+// small where the holes are small (Scene: winding numbers of open meshes). Empty for a closed
+// oriented mesh.
+template <class T>
+[[nodiscard]] std::vector<std::array<std::uint32_t, 3>> boundary_fill(const TriangleMesh<T>& mesh);
+
 // The sum of the triangles' areas, |(b - a) x (c - a)| / 2 in double.
 template <class T>
 [[nodiscard]] double surface_area(const TriangleMesh<T>& mesh) noexcept;
