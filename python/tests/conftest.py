@@ -78,3 +78,20 @@ def dtype(request):
 @pytest.fixture(params=KERNELS)
 def kernel(request):
     return request.param
+
+
+def table_printer(rows, header):
+    """A module fixture (autouse) that prints `rows` as a Markdown table under `header` (the
+    title row and the alignment row) after the module's tests, with or without -s."""
+
+    @pytest.fixture(scope="module", autouse=True)
+    def print_table(request):
+        yield
+        if not rows:
+            return
+        lines = ["", *header] + [f"| {' | '.join(str(cell) for cell in row)} |" for row in rows]
+        capture = request.config.pluginmanager.getplugin("capturemanager")
+        with capture.global_and_fixture_disabled():
+            print("\n".join(lines))
+
+    return print_table

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import raykit
-from conftest import data_file
+from conftest import data_file, table_printer
 
 MESHES = {  # name: file in the test-data cache
     "eight": ("cgal-demo", "eight.off"),
@@ -26,17 +26,10 @@ DEFECTS = {"holes": 1, "overlaps": 1, "flipped": 2, "T-junctions": 0, "soup": 0}
 ROWS = []
 
 
-@pytest.fixture(scope="module", autouse=True)
-def print_table(request):
-    yield
-    if not ROWS:
-        return
-    lines = ["", "| mesh | defect | triangles | points | far from the defects (all right) | near | near, the closed mesh's answer "
-             "| parity |", "|---|---|---:|---:|---:|---:|---:|---|"]
-    lines += [f"| {' | '.join(str(cell) for cell in row)} |" for row in ROWS]
-    capture = request.config.pluginmanager.getplugin("capturemanager")
-    with capture.global_and_fixture_disabled():
-        print("\n".join(lines))
+print_table = table_printer(ROWS, [
+    "| mesh | defect | triangles | points | far from the defects (all right) | near "
+    "| near, the closed mesh's answer | parity |",
+    "|---|---|---:|---:|---:|---:|---:|---|"])
 
 
 def broken(vertices, faces, defect, chosen):

@@ -11,7 +11,7 @@ import pytest
 
 import raykit
 from arbiter import Arbiter
-from conftest import data_file
+from conftest import data_file, table_printer
 
 trimesh = pytest.importorskip("trimesh", reason="*** trimesh is not installed (tools/python-test.sh installs it) ***")
 
@@ -37,17 +37,10 @@ MESHES = {  # name: (file, dtype, rays and points for the numpy path, for the Em
 ROWS = []
 
 
-@pytest.fixture(scope="module", autouse=True)
-def print_table(request):
-    yield
-    if not ROWS:
-        return
-    lines = ["", "| mesh | query | trimesh path | cases | disagree | raykit right "
-             "| trimesh right | trimesh wrong: missed / triangle not hit / farther triangle |", "|---|---|---|---:|---:|---:|---:|---:|"]
-    lines += [f"| {' | '.join(str(cell) for cell in row)} |" for row in ROWS]
-    capture = request.config.pluginmanager.getplugin("capturemanager")
-    with capture.global_and_fixture_disabled():
-        print("\n".join(lines))
+print_table = table_printer(ROWS, [
+    "| mesh | query | trimesh path | cases | disagree | raykit right | trimesh right "
+    "| trimesh wrong: missed / triangle not hit / farther triangle |",
+    "|---|---|---|---:|---:|---:|---:|---:|"])
 
 
 def hard_rays(mesh, rng, count):
