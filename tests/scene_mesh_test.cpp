@@ -13,7 +13,9 @@
 //     closed meshes (classified by the oracle), aimed exactly at vertices, at points of edges
 //     and of triangles (tests/support/closed_meshes.hpp), and in random directions: no ray from
 //     inside escapes with watertight or exact, exact hits every aimed ray, and exact_half_open's
-//     all_hits has the right parity on every ray; moller_trumbore's escapes are reported.
+//     all_hits has the right parity on every ray; moller_trumbore's escapes are reported;
+//   - closest points on the bunny, eight.off and a random soup: within 1 ulp of CGAL's exact
+//     distance to the nearest triangle (oracle::distance), and so is the triangle returned.
 // The data: the fixtures watertight.fetch_test_data and mesh.fetch_bench_data fetch it; a
 // missing file is skipped with a loud warning (a failure with RAYKIT_TEST_DATA_REQUIRED=1).
 // Knobs: RAYKIT_MESH_RAYS_SIDE (default 128), RAYKIT_SCENE_WATERTIGHT_RAYS (rays per mesh and
@@ -35,6 +37,7 @@
 #include "raykit/mesh.hpp"
 #include "raykit/oracle.hpp"
 #include "raykit/scene.hpp"
+#include "raykit/triangle/closest_point.hpp"
 #include "support/closed_meshes.hpp"
 #include "support/hexfloat.hpp"
 #include "support/mesh_origins.hpp"
@@ -387,7 +390,89 @@ void watertight_end_to_end(const std::string& name, const TriangleMesh<double>& 
 
 const char* const closed_meshes[] = {"eight.off", "anchor.off", "joint.off"};
 
+// Scene::closest_point against CGAL's exact point-triangle distances (raykit::oracle::distance,
+// correctly rounded): the distance is within 1 ulp of the exact distance to the nearest triangle
+// and the triangle returned is within 1 ulp of it too. The oracle is asked about every triangle
+// (`every_triangle`) or about those whose raykit distance is within 2^-20 (relative) of the
+// answer: the routine is within 1 ulp of the exact distance (its contract, tested against the
+// oracle in tests/triangle/closest_point_test.cpp), so the others are farther. Points: half near
+// the vertices (1e-3 of the box's diagonal), half uniform in the box padded by a tenth.
+template <class T>
+void closest_points_against_cgal(const std::string& name, const TriangleMesh<T>& mesh, std::size_t count,
+                                 bool every_triangle) {
+  Scene<T> scene(Kernel::exact);
+  scene.add(mesh);
+  scene.commit();
+  Vec3<double> low{1e300, 1e300, 1e300}, high{-1e300, -1e300, -1e300};
+  for (const auto& v : mesh.positions) {
+    low = {std::min(low.x, double(v.x)), std::min(low.y, double(v.y)), std::min(low.z, double(v.z))};
+    high = {std::max(high.x, double(v.x)), std::max(high.y, double(v.y)), std::max(high.z, double(v.z))};
+  }
+  const Vec3<double> extent = high - low;
+  const double diagonal = raykit::length(extent);
+  Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene closest_point/" + name), 0);
+  std::size_t correctly_rounded = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    Vec3<double> p;
+    if (k % 2 == 0) {
+      const auto& v = mesh.positions[static_cast<std::size_t>(random.integer(0, static_cast<std::int64_t>(mesh.positions.size()) - 1))];
+      p = raykit::convert<double>(v) +
+          Vec3<double>{random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)} * (1e-3 * diagonal);
+    } else {
+      p = low - extent * 0.1 + Vec3<double>{random.uniform(0, 1.2) * extent.x, random.uniform(0, 1.2) * extent.y,
+                                            random.uniform(0, 1.2) * extent.z};
+    }
+    const Vec3<T> point = raykit::convert<T>(p);
+    INFO(name << " point " << hex(point.x) << " " << hex(point.y) << " " << hex(point.z));
+    const auto closest = scene.closest_point(point);
+    REQUIRE(closest.has_value());
+    T nearest = std::numeric_limits<T>::infinity();
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const raykit::Triangle<T> triangle{mesh.positions[mesh.triangles[i][0]], mesh.positions[mesh.triangles[i][1]],
+                                         mesh.positions[mesh.triangles[i][2]]};
+      if (!every_triangle &&
+          raykit::closest_point(point, triangle)->distance > closest->distance * (1 + 0x1p-20) + std::numeric_limits<T>::denorm_min()) {
+        continue;
+      }
+      nearest = std::min(nearest, raykit::oracle::distance(point, triangle));
+    }
+    const auto& returned = mesh.triangles[closest->primitive];
+    const T returned_exact = raykit::oracle::distance(
+        point, raykit::Triangle<T>{mesh.positions[returned[0]], mesh.positions[returned[1]], mesh.positions[returned[2]]});
+    const double error = raykit_test::ulp_error(closest->distance, nearest);
+    INFO("distance " << hex(closest->distance) << ", CGAL's nearest " << hex(nearest) << ", the returned triangle's "
+                     << hex(returned_exact));
+    CHECK(error <= 1);
+    CHECK(raykit_test::ulp_error(returned_exact, nearest) <= 1);
+    correctly_rounded += error == 0;
+    worst = std::max(worst, error);
+  }
+  WARN("[mesh] closest_point " << name << " (" << raykit_test::precision_name<T>() << "): " << count
+                               << " points against CGAL, correctly rounded " << correctly_rounded << ", worst " << worst
+                               << " ulp");
+}
+
 }  // namespace
+
+TEMPLATE_TEST_CASE("scene: closest points on real meshes and soups against CGAL's exact distances", "[mesh]", float,
+                   double) {
+  using T = TestType;
+  const std::string bunny = cached("glmark2", "bunny.obj", "tools/fetch-bench-data.sh");
+  if (!bunny.empty()) closest_points_against_cgal<T>("bunny", raykit::load_mesh<T>(bunny), 40, false);
+  const std::string eight = cached("cgal-demo", "eight.off", "tools/fetch-test-data.sh");
+  if (!eight.empty()) closest_points_against_cgal<T>("eight.off", raykit::load_mesh<T>(eight), 50, true);
+  // A soup: 300 random triangles in the unit cube, each with its own vertices.
+  Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene closest_point/soup"), 0);
+  TriangleMesh<T> soup;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      soup.positions.push_back(raykit::convert<T>(Vec3<double>{random.unit(), random.unit(), random.unit()}));
+    }
+    soup.triangles.push_back({3 * i, 3 * i + 1, 3 * i + 2});
+  }
+  closest_points_against_cgal<T>("random soup", soup, 50, true);
+}
 
 TEMPLATE_TEST_CASE("scene: primary rays on real meshes, arbitrated by the oracle", "[mesh]", float, double) {
   using T = TestType;

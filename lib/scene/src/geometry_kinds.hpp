@@ -328,7 +328,6 @@ template <class T>
 // Exactly: 4 pi inside the ball, 0 outside, 2 pi on the sphere (the mean of the two sides).
 template <class T>
 void add_solid_angle(const SphereGeometry<T>& kind, const Vec3<double>& q, SolidAngleSum& sum) noexcept {
-  constexpr double pi = 3.141592653589793238462643383279502884;
   const int side = exact_arithmetic::sign_of(
       [](const auto& p, const auto& centre, const auto& radius) {
         const auto offset = p - centre;
@@ -341,7 +340,6 @@ void add_solid_angle(const SphereGeometry<T>& kind, const Vec3<double>& q, Solid
 // 4 pi there, 0 in front, 2 pi on the plane; exactly.
 template <class T>
 void add_solid_angle(const PlaneGeometry<T>& kind, const Vec3<double>& q, SolidAngleSum& sum) noexcept {
-  constexpr double pi = 3.141592653589793238462643383279502884;
   const int side = exact_arithmetic::sign_of(
       [](const auto& p, const auto& normal, const auto& offset) { return dot(normal, p) + offset; }, q,
       convert<double>(kind.plane.normal), static_cast<double>(kind.plane.d));

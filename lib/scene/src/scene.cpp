@@ -172,8 +172,6 @@ bool point_query_callback(RTCPointQueryFunctionArguments* args) {
 template <class T>
 constexpr Vec3<T> parity_direction{3, 5, 7};
 
-constexpr double pi = 3.141592653589793238462643383279502884;
-
 // The winding number of a sum of solid angles, with its error bound (rounded up to T).
 template <class T>
 BoundedWindingNumber<T> winding_of(const SolidAngleSum& sum) noexcept {

@@ -32,6 +32,8 @@
 
 namespace raykit::scene_detail {
 
+inline constexpr double pi = 3.141592653589793238462643383279502884;
+
 // A sum of solid angles (steradians) and a bound on its error.
 class SolidAngleSum {
  public:

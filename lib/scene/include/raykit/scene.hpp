@@ -229,7 +229,10 @@ class Scene {
   // is what the fast approximations (Barill et al. 2018, order 1) may cost at most, 0 for the
   // exact sums alone; the bound adds every term's rounding, which is tiny except for p within
   // about 1e-13 (relative) of an edge, where it grows to 1 per nearby triangle.
-  // docs/proofs/winding-number.md proves both. std::invalid_argument for a negative or
+  // Off the surface a mesh that is a closed oriented surface counts exactly (signed crossings of
+  // one exact_half_open ray; bound 0), and an open one with a small boundary through its
+  // boundary fill (the closed whole's crossings minus the fill's solid angle).
+  // docs/proofs/winding-number.md proves all of it. std::invalid_argument for a negative or
   // non-finite tolerance. p with a NaN or infinite coordinate: NaN, bound +inf.
   // winding_number: bounded_winding_number(p, winding_tolerance).value.
   static constexpr double winding_tolerance = 1e-6;
