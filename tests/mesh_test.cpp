@@ -869,6 +869,8 @@ TEST_CASE("mesh: hostile files end in a MeshError, in bounded time and memory", 
   const std::vector<Case> cases{
       {hostile + "off-counts-on-header-line.off",
        "line 1: the vertex, face and edge counts must have their own line, after \"OFF\"", 2},
+      {hostile + "off-vertex-line-short-of-its-normal.off",
+       "line 4: a vertex of NOFF has 6 numbers, this line 5", 2},
       {hostile + "ply-element-without-properties.ply",
        "the header announces 1000000000000000 records of element \"junk\", which has no properties", 2},
       {hostile + "ply-element-without-properties-binary.ply",

@@ -6,7 +6,8 @@
 //                  per-vertex normals and uvs. OpenMesh 9's text readers parse numbers as float
 //                  and skip or misread what they cannot parse (an OBJ vertex line with a bad or
 //                  beyond-float number is dropped, shifting every later index; an OFF comment
-//                  line shifts all that follows, so OpenMesh gets the OFF text without comments)
+//                  line shifts all that follows, so OpenMesh gets raykit's canonical OFF text:
+//                  off_for_openmesh)
 //                  and drop faces they cannot parse. raykit's readers round numbers as strtod,
 //                  and OpenMesh's vertices must be the same ones (same count, each coordinate
 //                  within one float ulp of raykit's rounded to float: strtof rounds the decimal
@@ -136,10 +137,10 @@ FileData read_file_data(const std::string& path, const std::string& format) {
   if (format == "off") {
     data.records = mesh_file::read_off(path, text);
     validate(path, data.records);
-    // OpenMesh's OFF reader misreads comment lines (it reads no vertex after one), so it reads
-    // the file's lines with the comments taken out.
-    const std::string without_comments = mesh_file::content_lines(text);
-    openmesh = mesh_file::read_with_openmesh(path, format, &without_comments);
+    // OpenMesh's OFF reader misreads comment lines (it reads no vertex after one) and takes its
+    // numbers from the stream whatever the lines, so it reads raykit's canonical text of them.
+    const std::string canonical = mesh_file::off_for_openmesh(text);
+    openmesh = mesh_file::read_with_openmesh(path, format, &canonical);
   } else {
     data.records = format == "obj" ? mesh_file::read_obj(path, text) : mesh_file::read_ply(path, bytes);
     validate(path, data.records);

@@ -63,17 +63,6 @@ bool TextLines::next(std::string_view& line) {
   return false;
 }
 
-std::string content_lines(std::string_view text) {
-  std::string lines;
-  TextLines reader(text);
-  std::string_view line;
-  while (reader.next(line)) {
-    lines += line;
-    lines += '\n';
-  }
-  return lines;
-}
-
 std::vector<std::string_view> tokens_of(std::string_view line) {
   std::vector<std::string_view> tokens;
   constexpr std::string_view space = " \t\r\f\v\n";

@@ -71,9 +71,6 @@ class TextLines {
   std::size_t position_ = 0, line_number_ = 0;
 };
 
-// The text's lines with content, '#' comments removed, each ending in '\n'.
-[[nodiscard]] std::string content_lines(std::string_view text);
-
 // Whitespace-separated tokens of a line.
 [[nodiscard]] std::vector<std::string_view> tokens_of(std::string_view line);
 
@@ -101,6 +98,11 @@ class TextLines {
 // truncation, finite coordinates, the counts a header promises; load_mesh checks the rest.
 [[nodiscard]] MeshRecords read_obj(const std::string& path, std::string_view text);
 [[nodiscard]] MeshRecords read_off(const std::string& path, std::string_view text);
+// The OFF text that OpenMesh's reader is given, of a text read_off accepted: one line per vertex
+// and per face with exactly the numbers OpenMesh takes from its stream (no comments, no colours,
+// no face colours; the header without C), so that it reads the very vertices and faces raykit
+// read, with their normals and texture coordinates.
+[[nodiscard]] std::string off_for_openmesh(std::string_view text);
 [[nodiscard]] MeshRecords read_ply(const std::string& path, std::string_view bytes);
 [[nodiscard]] MeshRecords read_stl(const std::string& path, std::string_view bytes);
 

@@ -1,7 +1,9 @@
 // OFF (Object File Format), ASCII: the header [ST][C][N]OFF, the line "vertices faces edges",
 // one line per vertex (x y z, then the normal, colour and texture coordinates the header
-// announces), one line per face (n i_1 .. i_n, then an optional colour). '#' starts a comment.
+// announces: exactly those numbers, a colour of 1 to 4), one line per face (n i_1 .. i_n, then
+// an optional colour). '#' starts a comment.
 // Not read: binary OFF, and the homogeneous (4OFF) and n-dimensional (nOFF) variants.
+#include <algorithm>
 #include <string>
 
 #include "mesh_file.hpp"
@@ -9,6 +11,20 @@
 namespace raykit::mesh_file {
 
 namespace {
+
+// What the header keyword announces per vertex, after x y z: a normal (N: 3 numbers), a colour
+// (C: 1 to 4 numbers, before the texture coordinates), texture coordinates (ST: 2 numbers).
+struct VertexLayout {
+  bool normal = false, colour = false, texture = false;
+  [[nodiscard]] std::size_t fixed() const noexcept { return 3 + (normal ? 3 : 0) + (texture ? 2 : 0); }
+};
+VertexLayout layout_of(std::string_view keyword) noexcept {
+  VertexLayout layout;
+  if (keyword.substr(0, 2) == "ST") layout.texture = true, keyword.remove_prefix(2);
+  if (keyword.substr(0, 1) == "C") layout.colour = true, keyword.remove_prefix(1);
+  if (keyword.substr(0, 1) == "N") layout.normal = true;
+  return layout;
+}
 
 // The header keyword: the letters OpenMesh's OFF reader knows, in its order, then "OFF".
 bool is_off_keyword(std::string_view keyword, std::string& unsupported) {
@@ -39,6 +55,7 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
   const auto where = [&] { return "line " + std::to_string(lines.line_number()); };
   if (!lines.next(line)) fail(path, "empty file (no OFF header)");
   std::vector<std::string_view> tokens = tokens_of(line);
+  const std::string keyword(tokens[0]);
   std::string unsupported;
   if (!is_off_keyword(tokens[0], unsupported)) {
     fail(path, where() + ": " + quoted(tokens[0]) + " is not an OFF header (OFF, COFF, NOFF, STOFF, ...)");
@@ -71,13 +88,23 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
                    std::to_string(lines.rest().size()) + " bytes follow the counts");
   }
 
+  // Exactly the numbers the header announces on each vertex line: OpenMesh's reader takes them
+  // from the stream, whatever the lines, so a line with fewer or more would shift every number
+  // after it (and a face count it then misreads can make it loop billions of times).
+  const VertexLayout layout = layout_of(keyword);
   for (std::size_t i = 0; i < vertex_count; ++i) {
     if (!lines.next(line)) {
       fail(path, "the file ends after " + std::to_string(i) + " of " +
                      std::to_string(vertex_count) + " vertices");
     }
     tokens = tokens_of(line);
-    if (tokens.size() < 3) fail(path, where() + ": a vertex needs three coordinates");
+    const std::size_t numbers = tokens.size(), fixed = layout.fixed();
+    if (layout.colour ? (numbers < fixed + 1 || numbers > fixed + 4) : numbers != fixed) {
+      fail(path, where() + ": a vertex of " + std::string(keyword) + " has " +
+                     (layout.colour ? std::to_string(fixed + 1) + " to " + std::to_string(fixed + 4)
+                                    : std::to_string(fixed)) +
+                     " numbers, this line " + std::to_string(numbers));
+    }
     records.positions.push_back(parse_position(path, where(), tokens[0], tokens[1], tokens[2]));
     records.vertex_lines.push_back(lines.line_number());
   }
@@ -104,6 +131,39 @@ MeshRecords read_off(const std::string& path, std::string_view text) {
     records.face_lines.push_back(lines.line_number());
   }
   return records;
+}
+
+std::string off_for_openmesh(std::string_view text) {
+  TextLines lines(text);
+  std::string_view line;
+  lines.next(line);
+  const VertexLayout layout = layout_of(tokens_of(line)[0]);
+  std::string out = std::string(layout.texture ? "ST" : "") + (layout.normal ? "N" : "") + "OFF\n";
+  lines.next(line);
+  const std::vector<std::string_view> counts = tokens_of(line);
+  const auto join = [&out](const std::vector<std::string_view>& tokens, std::size_t first, std::size_t count) {
+    for (std::size_t k = first; k < first + count; ++k) {
+      out += tokens[k];
+      out += k + 1 < first + count ? ' ' : '\n';
+    }
+  };
+  join(counts, 0, 3);
+  const std::size_t vertex_count = static_cast<std::size_t>(*parse_integer(counts[0]));
+  const std::size_t face_count = static_cast<std::size_t>(*parse_integer(counts[1]));
+  for (std::size_t i = 0; i < vertex_count && lines.next(line); ++i) {
+    std::vector<std::string_view> tokens = tokens_of(line);
+    if (layout.colour) {  // without the colour: x y z [normal] [s t], the texture last
+      const std::size_t kept = 3 + (layout.normal ? 3 : 0);
+      if (layout.texture) std::copy(tokens.end() - 2, tokens.end(), tokens.begin() + static_cast<std::ptrdiff_t>(kept));
+      tokens.resize(layout.fixed());
+    }
+    join(tokens, 0, tokens.size());
+  }
+  for (std::size_t f = 0; f < face_count && lines.next(line); ++f) {
+    const std::vector<std::string_view> tokens = tokens_of(line);
+    join(tokens, 0, static_cast<std::size_t>(*parse_integer(tokens[0])) + 1);  // without a face colour
+  }
+  return out;
 }
 
 }  // namespace raykit::mesh_file
