@@ -458,10 +458,15 @@ void closest_points_against_cgal(const std::string& name, const TriangleMesh<T>&
 TEMPLATE_TEST_CASE("scene: closest points on real meshes and soups against CGAL's exact distances", "[mesh]", float,
                    double) {
   using T = TestType;
+  // 40, 50 and 50 points at the default RAYKIT_ORACLE_CASES (100000), a fifth under the
+  // sanitizers (20000, tools/test.sh)
+  const auto points = [](std::size_t full) {
+    return std::max<std::size_t>(4, full * raykit_test::oracle_cases() / 100000);
+  };
   const std::string bunny = cached("glmark2", "bunny.obj", "tools/fetch-bench-data.sh");
-  if (!bunny.empty()) closest_points_against_cgal<T>("bunny", raykit::load_mesh<T>(bunny), 40, false);
+  if (!bunny.empty()) closest_points_against_cgal<T>("bunny", raykit::load_mesh<T>(bunny), points(40), false);
   const std::string eight = cached("cgal-demo", "eight.off", "tools/fetch-test-data.sh");
-  if (!eight.empty()) closest_points_against_cgal<T>("eight.off", raykit::load_mesh<T>(eight), 50, true);
+  if (!eight.empty()) closest_points_against_cgal<T>("eight.off", raykit::load_mesh<T>(eight), points(50), true);
   // A soup: 300 random triangles in the unit cube, each with its own vertices.
   Random random(raykit_test::oracle_seed(), raykit_test::family_id("scene closest_point/soup"), 0);
   TriangleMesh<T> soup;
@@ -471,7 +476,7 @@ TEMPLATE_TEST_CASE("scene: closest points on real meshes and soups against CGAL'
     }
     soup.triangles.push_back({3 * i, 3 * i + 1, 3 * i + 2});
   }
-  closest_points_against_cgal<T>("random soup", soup, 50, true);
+  closest_points_against_cgal<T>("random soup", soup, points(50), true);
 }
 
 TEMPLATE_TEST_CASE("scene: primary rays on real meshes, arbitrated by the oracle", "[mesh]", float, double) {

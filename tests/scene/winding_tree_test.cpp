@@ -4,6 +4,7 @@
 // closedness count.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -87,7 +88,9 @@ TEMPLATE_TEST_CASE("winding tree: every budget stays within its bound of the ora
   for (const raykit_test::SourceMesh* source : {&closed, &open}) {
     const TriangleMesh<T> mesh = mesh_of<T>(*source);
     const WindingTree<T> tree(mesh);
-    const std::vector<Vec3<double>> points = query_points(*source, random, 24);
+    // 24 points at the default RAYKIT_ORACLE_CASES (100000), a fifth under the sanitizers
+    const auto count = static_cast<int>(std::max<std::size_t>(8, 24 * raykit_test::oracle_cases() / 100000));
+    const std::vector<Vec3<double>> points = query_points(*source, random, count);
     for (const Vec3<double>& q : points) {
       const OracleSum exact = oracle_sum(mesh, q);
       for (const double tolerance : {0.0, 1e-6, 1e-3, 0.05}) {

@@ -51,7 +51,11 @@ TEMPLATE_TEST_CASE("solid_angle: an octant, its sign, and the triangle's plane",
     CHECK(on_plane->value == 0);
     CHECK(on_plane->error_bound == 0);
   }
-  // A degenerate triangle subtends nothing.
+  // A triangle whose vertices are all at p, and a degenerate one, subtend nothing.
+  const auto at_p = solid_angle(Vec3<T>{1, 2, 3}, Triangle<T>{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}});
+  REQUIRE(at_p);
+  CHECK(at_p->value == 0);
+  CHECK(at_p->error_bound == 0);
   const auto flat = solid_angle(Vec3<T>{0, 0, 5}, Triangle<T>{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
   REQUIRE(flat);
   CHECK(flat->value == 0);

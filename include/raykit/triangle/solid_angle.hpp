@@ -56,6 +56,7 @@ template <class ExactSign>
   // overflow nor underflow.
   const double largest = std::max({std::abs(a.x), std::abs(a.y), std::abs(a.z), std::abs(b.x), std::abs(b.y),
                                    std::abs(b.z), std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+  if (largest == 0) return {0.0, 0.0};  // every vertex at p: nothing is subtended
   if (largest > 0x1p100 || largest < 0x1p-100) {
     const int exponent = -std::ilogb(largest);  // up to 1074: 2^exponent itself may overflow
     const auto scale = [exponent](const Vec3<double>& v) {
